@@ -1,3 +1,3 @@
-// plotly.js-dist-min ships no types; each chart component (Chart.tsx, live/Plot.tsx,
+// plotly.js-basic-dist-min ships no types; each chart component (Chart.tsx, live/Plot.tsx,
 // compare) narrows the few calls it makes.
-declare module "plotly.js-dist-min";
+declare module "plotly.js-basic-dist-min";

@@ -1,6 +1,9 @@
 /**
  * Plotly, loaded once and only when a chart is first drawn: it is most of
- * the app's JavaScript, and the numbers must not wait for it.
+ * the app's JavaScript, and the numbers must not wait for it. The basic
+ * bundle (scatter, bar, pie and every layout component) has all the trace
+ * types the app draws: 359 KB gzip against the full bundle's 1.38 MB, and
+ * fewer registered modules for Plotly's defaults pass on every redraw.
  */
 export interface PlotlyApi {
   animate(el: HTMLElement, frame: unknown, opts: unknown): Promise<unknown>;
@@ -13,6 +16,6 @@ export interface PlotlyApi {
 let loading: Promise<PlotlyApi> | null = null;
 
 export function plotly(): Promise<PlotlyApi> {
-  loading ??= import("plotly.js-dist-min").then((m) => (m.default ?? m) as PlotlyApi);
+  loading ??= import("plotly.js-basic-dist-min").then((m) => (m.default ?? m) as PlotlyApi);
   return loading;
 }

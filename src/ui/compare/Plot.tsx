@@ -10,7 +10,7 @@ let plotly: Promise<PlotlyLike> | null = null;
 
 /** Plotly is large: it loads with the first compare chart, not with the page. */
 function loadPlotly(): Promise<PlotlyLike> {
-  plotly ??= import("plotly.js-dist-min").then(
+  plotly ??= import("plotly.js-basic-dist-min").then(
     (m: { default?: PlotlyLike } & PlotlyLike) => m.default ?? m,
   );
   return plotly;

@@ -13,7 +13,7 @@ let plotly: Promise<PlotlyLike> | null = null;
 
 /** Plotly is large: it loads the first time a live chart is shown, not with the page. */
 export function loadPlotly(): Promise<PlotlyLike> {
-  plotly ??= import("plotly.js-dist-min").then(
+  plotly ??= import("plotly.js-basic-dist-min").then(
     (m: { default?: PlotlyLike } & PlotlyLike) => m.default ?? m,
   );
   return plotly;
