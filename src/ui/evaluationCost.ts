@@ -29,8 +29,12 @@ export function costKey(s: Scenario, tol: number): string {
 const costs = new Map<string, number>();
 
 export function costRemembered(key: string, ms: number): void {
-  // keep the worst seen: one slow run is enough to keep that shape off the main thread
-  costs.set(key, Math.max(ms, costs.get(key) ?? 0));
+  // the latest run decides: a slow one sends the next evaluation of that shape to the
+  // worker, and a fast one brings it back. Keeping the worst would keep every shape in
+  // the worker for good after its first, cold-JIT run there (13 ms for the case study,
+  // then 0.3 ms), and each keystroke would pay a worker round trip (about 10 ms).
+  costs.delete(key);
+  costs.set(key, ms);
   if (costs.size > 500) costs.delete(costs.keys().next().value!);
 }
 

@@ -21,11 +21,20 @@ describe("evaluation cost memory", () => {
       ),
     ).not.toBe(k);
   });
-  it("keeps the slowest run seen for a shape", () => {
+  it("costRemembered: the latest run of a shape decides (a cold first run does not stick)", () => {
     costRemembered("shape-x", 0.5);
     costRemembered("shape-x", 30);
-    costRemembered("shape-x", 0.4);
     expect(costKnown("shape-x")).toBe(30);
+    costRemembered("shape-x", 0.4);
+    expect(costKnown("shape-x")).toBe(0.4);
     expect(costKnown("never-seen")).toBeUndefined();
+  });
+  it("costRemembered forgets the least recently measured shape beyond 500", () => {
+    costRemembered("shape-old", 1);
+    for (let i = 0; i < 499; i++) costRemembered(`shape-${i}`, 1);
+    costRemembered("shape-old", 1);
+    costRemembered("shape-new", 1);
+    expect(costKnown("shape-old")).toBe(1);
+    expect(costKnown("shape-0")).toBeUndefined();
   });
 });
