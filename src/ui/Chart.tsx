@@ -7,7 +7,7 @@
 import { useEffect, useRef, useState } from "react";
 import type { Figure } from "../figures/figure";
 import { textDownload } from "./download";
-import { plotly } from "./plotlyLoader";
+import { plotly, type PlotlyApi, type PlotlyElement } from "./plotlyLoader";
 
 export interface ChartProps {
   figure: Figure;
@@ -45,6 +45,24 @@ const FAST = {
   mode: "immediate",
 };
 
+/**
+ * Plotly.animate moves the traces in the microtasks after the call and says
+ * so with plotly_animated, still before the browser paints; its promise
+ * resolves only after a timeout past that paint. The chart counts as drawn at
+ * the event (whichever comes first), so what waits on a draw (the drag
+ * handler, the next figure) does not wait a frame more than the pixels do.
+ */
+function animated(P: PlotlyApi, el: PlotlyElement, frame: unknown): Promise<void> {
+  return new Promise<void>((resolve, reject) => {
+    const done = () => {
+      el.removeListener?.("plotly_animated", done);
+      resolve();
+    };
+    el.on?.("plotly_animated", done);
+    P.animate(el, frame, FAST).then(done, reject);
+  });
+}
+
 /** How far outside the viewport a chart already draws (px). */
 const AHEAD = "100px";
 
@@ -80,7 +98,7 @@ export function Chart({ figure, title, name, testId, onDrawn }: ChartProps) {
         const key = shapeKey(figure);
         if (key === drawnShape.current) {
           const data = figure.data.map((t) => ({ x: t.x, y: t.y, customdata: t.customdata }));
-          await P.animate(el.current, { data, traces: data.map((_, i) => i) }, FAST);
+          await animated(P, el.current, { data, traces: data.map((_, i) => i) });
         } else {
           drawnShape.current = key;
           el.current.dataset.fullDraws = String(Number(el.current.dataset.fullDraws ?? 0) + 1);

@@ -5,6 +5,12 @@
  * types the app draws: 359 KB gzip against the full bundle's 1.38 MB, and
  * fewer registered modules for Plotly's defaults pass on every redraw.
  */
+/** A plot element after Plotly has drawn into it: it emits Plotly's events. */
+export interface PlotlyElement extends HTMLElement {
+  on?(event: string, handler: () => void): void;
+  removeListener?(event: string, handler: () => void): void;
+}
+
 export interface PlotlyApi {
   animate(el: HTMLElement, frame: unknown, opts: unknown): Promise<unknown>;
   react(el: HTMLElement, data: unknown[], layout: unknown, config?: unknown): Promise<unknown>;
