@@ -12,25 +12,18 @@
 import { z } from "zod";
 import { budgetTerms, type Budget, type Term, type TermId, type TermInput } from "./budget";
 import { evaluate } from "./evaluate";
-import { asdSchema, type Asd, type Scenario } from "./scenario";
+import { asdSchema, rotationSchema, type Asd, type Scenario } from "./scenario";
 import { ANGLE_UNITS, type AngleUnit } from "./units";
+import { nonNegative, num, source, unitOf } from "./fields";
 
 export const AXES = ["x", "y", "z"] as const;
 export type Axis = (typeof AXES)[number];
 
-const num = () => z.number({ error: "must be a number" });
-const angleUnit = z.enum(Object.keys(ANGLE_UNITS) as [AngleUnit, ...AngleUnit[]], {
-  error: `must be one of ${Object.keys(ANGLE_UNITS).join(", ")}`,
-});
+const angleUnit = unitOf(ANGLE_UNITS);
 /** The largest small angle each unit may carry (90 deg; 100 % cross-axis). */
 const ANGLE_MAX: Record<AngleUnit, number> = { deg: 90, rad: Math.PI / 2, mrad: 1570.79, "%": 100 };
 
-const rotationSchema = z.object({
-  amplitudeDps: num().gte(0, { error: "must be >= 0" }),
-  freqHz: num().gt(0, { error: "must be > 0" }),
-});
-
-const angle = () => num().gte(0, { error: "must be >= 0" });
+const angle = nonNegative;
 
 /** The two small angles of each gyro: theta_ij tilts gyro i toward axis j. */
 export const PAIRS = [
@@ -55,7 +48,7 @@ const misalignmentSchema = z
         value: angle(),
         unit: angleUnit,
         kind: z.enum(["axis-to-axis", "axis-to-package", "estimate"]).optional(),
-        source: z.string().max(500).optional(),
+        source,
       }),
       /** Six angles, one per gyro and other axis. */
       z.object({
@@ -67,7 +60,7 @@ const misalignmentSchema = z
         yz: angle(),
         zx: angle(),
         zy: angle(),
-        source: z.string().max(500).optional(),
+        source,
       }),
     ],
     { error: 'must be {from: "scenario"}, {from: "figure", value, unit} or {from: "matrix", ...}' },
@@ -90,10 +83,7 @@ const vibrationAxisSchema = z.discriminatedUnion(
     /** The scenario's profile with its acceleration scaled by gScale (power by gScale^2). */
     z.object({
       from: z.literal("scenario"),
-      gScale: num()
-        .gt(0, { error: "must be > 0" })
-        .lte(100, { error: "must be <= 100" })
-        .default(1),
+      gScale: num({ gt: 0, lte: 100 }).default(1),
     }),
     z.object({ from: z.literal("profile"), asd: asdSchema }),
   ],

@@ -6,13 +6,12 @@
 import { z } from "zod";
 import type { Budget, TermId } from "./budget";
 import { pathToString, scenarioSchema, stageSchema, type ScenarioIssue } from "./scenario";
-import { sweepFamilySchema } from "./sweep";
+import { sweepDelaySchema, sweepFamilySchema, sweepPointsSchema } from "./sweep";
 import { threeAxisSchema } from "./axes";
+import { positive } from "./fields";
 
 export const COMPARISON_VERSION = 1;
 export const MAX_ENTRIES = 8;
-
-const positive = () => z.number({ error: "must be a number" }).gt(0, { error: "must be > 0" });
 
 export const filterChoiceSchema = z.discriminatedUnion(
   "from",
@@ -79,14 +78,9 @@ export const tradeSettingsSchema = z
     keepEntryFilter: z.boolean({ error: "must be true or false" }).default(false),
     fromHz: positive().default(5),
     toHz: positive().default(500),
-    points: z
-      .number({ error: "must be a number" })
-      .int({ error: "must be an integer" })
-      .gte(3, { error: "must be >= 3" })
-      .lte(200, { error: "must be <= 200" })
-      .default(41),
+    points: sweepPointsSchema,
     controlHz: positive().default(10),
-    delay: z.enum(["group", "phase"], { error: "must be group or phase" }).default("group"),
+    delay: sweepDelaySchema,
   })
   .strict()
   .superRefine((s, ctx) => {

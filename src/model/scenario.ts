@@ -10,45 +10,9 @@ import {
   RATE_NOISE_DENSITY_UNITS,
   RATE_UNITS,
 } from "./units";
+import { int, nonNegative, num, positive, source, unitOf } from "./fields";
 
 export const SCENARIO_VERSION = 1;
-
-const A_TYPE: Record<string, string> = {
-  number: "a number",
-  string: "a string",
-  object: "an object",
-  array: "a list",
-  boolean: "true or false",
-};
-
-// terse messages for the issues no schema below words itself
-z.config({
-  customError: (iss) => {
-    if (iss.code === "invalid_type") {
-      return iss.input === undefined
-        ? "is required"
-        : `must be ${A_TYPE[iss.expected] ?? iss.expected}`;
-    }
-    if (iss.code === "unrecognized_keys")
-      return `unknown key${iss.keys.length > 1 ? "s" : ""}: ${iss.keys.join(", ")}`;
-    return undefined;
-  },
-});
-
-const num = (what = "a number") =>
-  z.number({ error: (iss) => (iss.input === undefined ? "is required" : `must be ${what}`) });
-const positive = () => num().gt(0, { error: "must be > 0" });
-const nonNegative = () => num().gte(0, { error: "must be >= 0" });
-const int = (min: number, max: number) =>
-  num("an integer")
-    .int({ error: "must be an integer" })
-    .gte(min, { error: `must be >= ${min}` })
-    .lte(max, { error: `must be <= ${max}` });
-const unitOf = <T extends Record<string, unknown>>(t: T) =>
-  z.enum(Object.keys(t) as [keyof T & string, ...(keyof T & string)[]], {
-    error: `must be one of ${Object.keys(t).join(", ")}`,
-  });
-const source = z.string().max(500).optional();
 
 /** A datasheet figure: value, unit and where it came from. */
 const figure = <T extends Record<string, unknown>>(units: T, value = positive()) =>
@@ -109,7 +73,7 @@ const asdSlopes = z
     startHz: positive(),
     startG2PerHz: positive(),
     segments: z
-      .array(z.object({ toHz: positive(), slopeDbPerOct: num().gte(-600).lte(600) }))
+      .array(z.object({ toHz: positive(), slopeDbPerOct: num({ gte: -600, lte: 600 }) }))
       .min(1, { error: "needs at least one segment" })
       .max(2000),
     unit: unitOf(ASD_UNITS).optional(),
@@ -141,6 +105,9 @@ export const asdSchema = z.preprocess(
   }),
 );
 
+/** A sinusoidal rotation about an axis other than the gyro's: amplitude and frequency. */
+export const rotationSchema = z.object({ amplitudeDps: nonNegative(), freqHz: positive() });
+
 export const scenarioSchema = z
   .object({
     version: z.literal(SCENARIO_VERSION, {
@@ -160,7 +127,7 @@ export const scenarioSchema = z
       .default({}),
     filter: z.array(stageSchema).max(32, { error: "must have at most 32 stages" }).default([]),
     asd: asdSchema.optional(),
-    rotation: z.object({ amplitudeDps: nonNegative(), freqHz: positive() }).optional(),
+    rotation: rotationSchema.optional(),
     misalignment: z
       .object({
         value: nonNegative(),
@@ -177,10 +144,7 @@ export const scenarioSchema = z
       .optional(),
     settings: z
       .object({
-        tol: num()
-          .gte(1e-13, { error: "must be >= 1e-13" })
-          .lte(0.1, { error: "must be <= 0.1" })
-          .default(1e-9),
+        tol: num({ gte: 1e-13, lte: 0.1 }).default(1e-9),
       })
       .default({ tol: 1e-9 }),
   })

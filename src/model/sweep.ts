@@ -11,9 +11,7 @@ import { evaluate } from "./evaluate";
 import { cutoffFrequency } from "./bandwidth";
 import { filterFromStages, filterPhaseAt, type Stage } from "./filter";
 import { stageSchema, type Scenario } from "./scenario";
-
-const positive = (what: string) =>
-  z.number({ error: `${what} must be a number` }).gt(0, { error: `${what} must be > 0` });
+import { int, num, positive } from "./fields";
 
 export const sweepFamilySchema = z.discriminatedUnion(
   "kind",
@@ -25,28 +23,18 @@ export const sweepFamilySchema = z.discriminatedUnion(
     z.object({ kind: z.literal("twoPoles") }),
     z.object({
       kind: z.literal("butterworth"),
-      order: z
-        .number({ error: "must be a number" })
-        .int({ error: "must be an integer" })
-        .gte(1, { error: "must be >= 1" })
-        .lte(16, { error: "must be <= 16" }),
+      order: int(1, 16),
     }),
     /** Second-order low-pass of quality factor q; the swept parameter is f0. */
     z.object({
       kind: z.literal("section"),
-      q: z.number({ error: "must be a number" }).gt(0.05, { error: "must be > 0.05" }).lte(50, {
-        error: "must be <= 50",
-      }),
+      q: num({ gt: 0.05, lte: 50 }),
     }),
     /** Moving average (count passes) at a sample rate; the swept parameter is its length. */
     z.object({
       kind: z.literal("movingAverage"),
-      fsHz: positive("fsHz"),
-      count: z
-        .number({ error: "must be a number" })
-        .int({ error: "must be an integer" })
-        .gte(1, { error: "must be >= 1" })
-        .lte(8, { error: "must be <= 8" }),
+      fsHz: positive(),
+      count: int(1, 8),
     }),
   ],
   {
@@ -57,22 +45,24 @@ export const sweepFamilySchema = z.discriminatedUnion(
 
 export type SweepFamily = z.output<typeof sweepFamilySchema>;
 
+/** How many cutoffs a sweep evaluates (the CLI's and the trade view's). */
+export const sweepPointsSchema = int(3, 200).default(41);
+/** Which delay a sweep reports beside the noise. */
+export const sweepDelaySchema = z
+  .enum(["group", "phase"], { error: "must be group or phase" })
+  .default("group");
+
 export const sweepSpecSchema = z
   .object({
     family: sweepFamilySchema,
     /** Stages kept as they are in front of the swept one (the sensor's fixed response); not for "scale". */
     fixed: z.array(stageSchema).max(16).default([]),
-    fromHz: positive("fromHz"),
-    toHz: positive("toHz"),
-    points: z
-      .number({ error: "must be a number" })
-      .int({ error: "must be an integer" })
-      .gte(3, { error: "must be >= 3" })
-      .lte(200, { error: "must be <= 200" })
-      .default(41),
-    controlHz: positive("controlHz"),
-    delay: z.enum(["group", "phase"], { error: "must be group or phase" }).default("group"),
-    targetDps: positive("targetDps").optional(),
+    fromHz: positive(),
+    toHz: positive(),
+    points: sweepPointsSchema,
+    controlHz: positive(),
+    delay: sweepDelaySchema,
+    targetDps: positive().optional(),
     convention: z.enum(["rms", "peak"], { error: "must be rms or peak" }).default("rms"),
   })
   .superRefine((s, ctx) => {

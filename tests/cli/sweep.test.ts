@@ -43,5 +43,9 @@ describe("gyronoise sweep", () => {
     const r = run(["--family", "twoPoles", "--from", "10", "--to", "5", "--control", "5"]);
     expect(r.status).not.toBe(0);
     expect(r.stderr).toMatch(/--to: must be above/);
+    // the flag names the field once: "--control: must be > 0", not "--control: controlHz must be > 0"
+    const c = run(["--family", "twoPoles", "--from", "10", "--to", "500", "--control", "0"]);
+    expect(c.status).not.toBe(0);
+    expect(c.stderr).toMatch(/^gyronoise sweep: --control: must be > 0$/m);
   }, 20_000);
 });

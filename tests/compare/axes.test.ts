@@ -119,7 +119,7 @@ describe("three-axis scene", () => {
       }),
     ).toMatch(/misalignment\.xy: must be <= 90 deg/);
     expect(bad({ vibration: { x: { from: "scenario", gScale: 0 } } })).toMatch(
-      /vibration\.x\.gScale/,
+      /vibration\.x\.gScale: must be > 0/,
     );
   });
 });

@@ -139,6 +139,8 @@ describe("comparison schema", () => {
       /entries\[0\]\.name: a custom IMU needs a name/,
     );
     expect(issues({ ...ok, target: { dps: 0 } })).toMatch(/target\.dps: must be > 0/);
+    expect(issues({ ...ok, target: {} })).toMatch(/target\.dps: is required/);
+    expect(issues({ ...ok, trade: { points: 2 } })).toMatch(/trade\.points: must be >= 3/);
     expect(issues({ ...ok, trade: { fromHz: 100, toHz: 10 } })).toMatch(
       /trade\.toHz: must be above fromHz/,
     );

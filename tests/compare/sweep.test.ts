@@ -2,7 +2,7 @@ import { describe, expect, test } from "vitest";
 import fc from "fast-check";
 import caseStudy from "../../examples/case-study-adis16488a.json";
 import { evaluate, filterFromStages, scenarioFrom, type Scenario } from "../../src/model";
-import { sweepCutoff } from "../../src/model/sweep";
+import { sweepCutoff, sweepSpecSchema } from "../../src/model/sweep";
 
 const caseScenario = scenarioFrom(caseStudy);
 
@@ -162,6 +162,11 @@ describe("the best cutoff", () => {
 
   test("the spec is validated, naming the field", () => {
     expect(() => sweepCutoff(densityScenario, { ...spec, fromHz: 900 })).toThrow(/toHz/);
+    const bad = sweepSpecSchema.safeParse({ ...spec, fromHz: -1, points: 500 });
+    expect(bad.error?.issues.map((i) => `${i.path.join(".")}: ${i.message}`)).toEqual([
+      "fromHz: must be > 0",
+      "points: must be <= 200",
+    ]);
   });
 
   test("a second-order section is swept by f0, its cutoff read from the response", () => {

@@ -1,0 +1,69 @@
+/**
+ * The schemas' field kinds, so every model schema (scenario, sweep,
+ * comparison, three axes) words a rejected value the same terse way: the
+ * path names the field, the message the reason (`filter[0].fHz: must be > 0`).
+ * A missing value "is required"; a value of the wrong type "must be a number".
+ */
+import { z } from "zod";
+
+const A_TYPE: Record<string, string> = {
+  number: "a number",
+  string: "a string",
+  object: "an object",
+  array: "a list",
+  boolean: "true or false",
+};
+
+// terse messages for the issues no schema words itself
+z.config({
+  customError: (iss) => {
+    if (iss.code === "invalid_type") {
+      return iss.input === undefined
+        ? "is required"
+        : `must be ${A_TYPE[iss.expected] ?? iss.expected}`;
+    }
+    if (iss.code === "unrecognized_keys")
+      return `unknown key${iss.keys.length > 1 ? "s" : ""}: ${iss.keys.join(", ")}`;
+    return undefined;
+  },
+});
+
+/** Bounds on a number; each one broken says which (`must be <= 200`). */
+export interface Bounds {
+  gt?: number;
+  gte?: number;
+  lte?: number;
+}
+
+const bounded = (n: z.ZodNumber, { gt, gte, lte }: Bounds) => {
+  if (gt !== undefined) n = n.gt(gt, { error: `must be > ${gt}` });
+  if (gte !== undefined) n = n.gte(gte, { error: `must be >= ${gte}` });
+  if (lte !== undefined) n = n.lte(lte, { error: `must be <= ${lte}` });
+  return n;
+};
+
+/** A finite number within the bounds given; `what` words a value of another type. */
+export const num = (bounds: Bounds = {}, what = "a number") =>
+  bounded(
+    z.number({ error: (iss) => (iss.input === undefined ? "is required" : `must be ${what}`) }),
+    bounds,
+  );
+
+/** A number > 0. */
+export const positive = () => num({ gt: 0 });
+
+/** A number >= 0. */
+export const nonNegative = () => num({ gte: 0 });
+
+/** An integer in min..max. */
+export const int = (min: number, max: number) =>
+  bounded(num({}, "an integer").int({ error: "must be an integer" }), { gte: min, lte: max });
+
+/** One of a unit table's keys. */
+export const unitOf = <T extends Record<string, unknown>>(t: T) =>
+  z.enum(Object.keys(t) as [keyof T & string, ...(keyof T & string)[]], {
+    error: `must be one of ${Object.keys(t).join(", ")}`,
+  });
+
+/** Where a figure came from: a datasheet page, a standard, a note. */
+export const source = z.string().max(500).optional();

@@ -1,0 +1,31 @@
+import { describe, expect, test } from "vitest";
+import { z } from "zod";
+import { int, nonNegative, num, positive, unitOf } from "../../src/model/fields";
+
+/** The one message a field gives for a value. */
+const why = (schema: z.ZodType, v: unknown) => {
+  const r = z.object({ f: schema }).safeParse(v === undefined ? {} : { f: v });
+  return r.success ? null : r.error.issues.map((i) => `${i.path.join(".")}: ${i.message}`);
+};
+
+describe("the schemas' number fields word every rejection the same way", () => {
+  test("a missing value is required, a value of another type must be a number", () => {
+    expect(why(positive(), undefined)).toEqual(["f: is required"]);
+    for (const bad of ["1", null, NaN, Infinity])
+      expect(why(positive(), bad)).toEqual(["f: must be a number"]);
+    expect(why(int(1, 8), "2")).toEqual(["f: must be an integer"]);
+  });
+  test("each bound broken names itself", () => {
+    expect(why(positive(), 0)).toEqual(["f: must be > 0"]);
+    expect(why(nonNegative(), -1)).toEqual(["f: must be >= 0"]);
+    expect(why(num({ gt: 0.05, lte: 50 }), 51)).toEqual(["f: must be <= 50"]);
+    expect(why(num({ gte: 1e-13, lte: 0.1 }), 1e-14)).toEqual(["f: must be >= 1e-13"]);
+    expect(why(int(3, 200), 2.5)).toEqual(["f: must be an integer"]);
+    expect(why(int(3, 200), 2)).toEqual(["f: must be >= 3"]);
+    expect(why(int(3, 200), 201)).toEqual(["f: must be <= 200"]);
+    expect(why(num({ gte: -600, lte: 600 }), -600)).toBeNull();
+  });
+  test("a unit is one of its table's keys", () => {
+    expect(why(unitOf({ deg: 1, rad: 1 }), "grad")).toEqual(["f: must be one of deg, rad"]);
+  });
+});
