@@ -24,11 +24,29 @@ const VIEWS = ["budget", "live", "compare"] as const;
 /** The views a link can open: part of the link format, so it lives here. */
 export type ViewId = (typeof VIEWS)[number];
 
+/** The filter editor's phase frequency when a link leaves it out (Hz). */
+export const DEFAULT_PHASE_HZ = 50;
+/** Highest phase frequency a link carries (Hz): far past any gyro's filter. */
+export const MAX_PHASE_HZ = 1e6;
+
+/** Why a phase frequency cannot be used (the filter editor's message), or undefined. */
+export function phaseHzIssue(hz: number | undefined): string | undefined {
+  if (hz === undefined) return undefined;
+  if (!Number.isFinite(hz) || !(hz > 0)) return "must be > 0";
+  if (hz > MAX_PHASE_HZ) return `must be at most ${MAX_PHASE_HZ.toExponential()} Hz`;
+  return undefined;
+}
+
 export interface AppState {
   scenario: Scenario;
   view: ViewId;
   /** The compare view's own state: any JSON value, opaque here. */
   comparison?: unknown;
+  /**
+   * The filter editor's phase frequency (Hz): view state, not physics. Written to the
+   * link only when valid and not DEFAULT_PHASE_HZ; absent means the default.
+   */
+  phaseHz?: number;
 }
 
 export type HashResult =
@@ -39,6 +57,13 @@ const envelopeSchema = z
     s: z.unknown(),
     v: z.enum(VIEWS, { error: `must be one of ${VIEWS.join(", ")}` }).optional(),
     c: z.json({ error: "must be plain JSON" }).optional(),
+    p: z
+      .number({ error: "the phase frequency must be a number of hertz" })
+      .gt(0, { error: "the phase frequency must be > 0 Hz" })
+      .lte(MAX_PHASE_HZ, {
+        error: `the phase frequency must be at most ${MAX_PHASE_HZ.toExponential()} Hz`,
+      })
+      .optional(),
   })
   .strict();
 
@@ -63,6 +88,9 @@ export function hashFromState(state: AppState): string {
   const env: Record<string, unknown> = { s: state.scenario };
   if (state.view !== "budget") env.v = state.view;
   if (state.comparison !== undefined) env.c = state.comparison;
+  const p = state.phaseHz;
+  // a value the editor is still rejecting stays out of the link: it opens on the default
+  if (p !== undefined && p !== DEFAULT_PHASE_HZ && !phaseHzIssue(p)) env.p = p;
   const z = zlibSync(strToU8(JSON.stringify(env)), { level: 9, dictionary: DICTIONARY });
   return `#v${HASH_FORMAT_VERSION}.${base64urlFromBytes(z)}`;
 }
@@ -155,6 +183,7 @@ export function stateFromHash(hash: string): HashResult {
       scenario: sc.scenario,
       view: env.data.v ?? "budget",
       ...(env.data.c !== undefined ? { comparison: env.data.c } : {}),
+      ...(env.data.p !== undefined ? { phaseHz: env.data.p } : {}),
     },
   };
 }

@@ -2,7 +2,16 @@ import { describe, expect, it } from "vitest";
 import { zlibSync, strToU8 } from "fflate";
 import caseStudy from "../../examples/case-study-adis16488a.json";
 import { evaluate, scenarioFrom } from "../../src/model";
-import { MAX_HASH_CHARS, hashFromState, stateFromHash, type AppState } from "../../src/io/hash";
+import {
+  DEFAULT_PHASE_HZ,
+  MAX_HASH_CHARS,
+  MAX_PHASE_HZ,
+  hashFromState,
+  phaseHzIssue,
+  stateFromHash,
+  type AppState,
+} from "../../src/io/hash";
+import { WORK_KEY, workLoaded, workSaved } from "../../src/io/workStore";
 import { base64urlFromBytes, bytesFromBase64url } from "../../src/io/base64url";
 import { HASH_DICTIONARY_V1 } from "../../src/io/hashDictionary";
 
@@ -98,5 +107,87 @@ describe("URL hash", () => {
       const b = Uint8Array.from({ length: n }, (_, i) => (i * 97 + 13) & 255);
       expect(Array.from(bytesFromBase64url(base64urlFromBytes(b)))).toEqual(Array.from(b));
     }
+  });
+});
+
+/** A v1 link around any envelope text, as a hand-edited or hostile link would be. */
+const linkOf = (json: string) =>
+  "#v1." + base64urlFromBytes(zlibSync(strToU8(json), { dictionary: strToU8(HASH_DICTIONARY_V1) }));
+
+describe("the phase frequency in the link", () => {
+  // the case study's link as written before the phase frequency was kept: it must open as it did
+  const OLD_CASE_STUDY_LINK = "#v1.ePkVLWRWG80vo_llNL8Qn18AG2_7vg";
+
+  it("the default 50 Hz is left out: the case study's link is unchanged", () => {
+    expect(hashFromState({ ...state, phaseHz: DEFAULT_PHASE_HZ })).toBe(OLD_CASE_STUDY_LINK);
+    expect(hashFromState(state)).toBe(OLD_CASE_STUDY_LINK);
+  });
+
+  it("an old link without the field opens exactly as before, on the default", () => {
+    expect(stateFromHash(OLD_CASE_STUDY_LINK)).toEqual({ ok: true, state });
+  });
+
+  it.each([12.5, 0.001, 1234.5678, MAX_PHASE_HZ])("%s Hz round-trips", (hz) => {
+    const h = hashFromState({ ...state, phaseHz: hz });
+    expect(h.length).toBeLessThan(300);
+    const r = stateFromHash(h);
+    expect(r.ok && r.state).toEqual({ ...state, phaseHz: hz });
+  });
+
+  it("travels with the view and the comparison", () => {
+    const s: AppState = { scenario, view: "compare", comparison: { imus: ["BMI088"] }, phaseHz: 7 };
+    expect(stateFromHash(hashFromState(s))).toEqual({ ok: true, state: s });
+  });
+
+  it.each([NaN, -1, 0, Infinity, -Infinity, 2e6, undefined])(
+    "a value the editor rejects (%s) stays out of the link",
+    (hz) => {
+      expect(hashFromState({ ...state, phaseHz: hz })).toBe(OLD_CASE_STUDY_LINK);
+    },
+  );
+
+  it.each([
+    ["negative", "-5", /p: the phase frequency must be > 0 Hz/],
+    ["zero", "0", /p: the phase frequency must be > 0 Hz/],
+    ["NaN (null in JSON)", "null", /p: the phase frequency must be a number of hertz/],
+    ["a string", '"50"', /p: the phase frequency must be a number of hertz/],
+    ["an array", "[50]", /p: the phase frequency must be a number of hertz/],
+    ["huge", "2e6", /p: the phase frequency must be at most 1e\+6 Hz/],
+    ["beyond a double", "1e400", /p: the phase frequency must be/],
+    [
+      "markup",
+      '"<img src=x onerror=\\"window.__pwned=1\\">"',
+      /p: the phase frequency must be a number of hertz/,
+    ],
+  ])("%s: the link is refused with a message naming the field", (_name, p, message) => {
+    const r = stateFromHash(linkOf(`{"s":${JSON.stringify(scenario)},"p":${p}}`));
+    expect(r.ok).toBe(false);
+    if (!r.ok) {
+      expect(r.message).toMatch(message);
+      expect(r.message).not.toContain("<img");
+    }
+  });
+
+  it("the editor's reasons match what the link accepts", () => {
+    expect(phaseHzIssue(undefined)).toBeUndefined();
+    expect(phaseHzIssue(50)).toBeUndefined();
+    expect(phaseHzIssue(MAX_PHASE_HZ)).toBeUndefined();
+    expect(phaseHzIssue(0)).toBe("must be > 0");
+    expect(phaseHzIssue(NaN)).toBe("must be > 0");
+    expect(phaseHzIssue(2e6)).toBe("must be at most 1e+6 Hz");
+  });
+
+  it("is kept with the work in storage and restored from it", () => {
+    const m = new Map<string, string>();
+    const store = {
+      getItem: (k: string) => m.get(k) ?? null,
+      setItem: (k: string, v: string) => void m.set(k, v),
+    };
+    workSaved(store, { ...state, phaseHz: 3.25 });
+    expect(workLoaded(store)).toEqual({ ...state, phaseHz: 3.25 });
+    workSaved(store, { ...state, phaseHz: DEFAULT_PHASE_HZ });
+    expect(workLoaded(store)).toEqual(state);
+    m.set(WORK_KEY, linkOf(`{"s":${JSON.stringify(scenario)},"p":-3}`));
+    expect(workLoaded(store)).toBeNull();
   });
 });
