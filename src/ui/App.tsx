@@ -4,7 +4,13 @@
  * the budget, live and compare views.
  */
 import { Suspense, lazy, memo, useCallback, useEffect, useRef, useState } from "react";
-import { MAX_COMPARISON_CHARS, hashFromState, stateFromHash, type AppState } from "../io/hash";
+import {
+  DEFAULT_PHASE_HZ,
+  MAX_COMPARISON_CHARS,
+  hashFromState,
+  stateFromHash,
+  type AppState,
+} from "../io/hash";
 import type { FileResult } from "../io/scenarioFile";
 import { browserStore, workSaved } from "../io/workStore";
 import { asdBreakpoints } from "../model/profile";
@@ -45,6 +51,10 @@ export function App() {
   const [issues, setIssues] = useState<ScenarioIssue[]>([]);
   const [view, setView] = useState<ViewId>(init.state.view);
   const [comparison, setComparison] = useState<unknown>(init.state.comparison);
+  // the filter editor's phase frequency as typed (view state, kept in the link when valid)
+  const [phaseHz, setPhaseHz] = useState<number | undefined>(
+    init.state.phaseHz ?? DEFAULT_PHASE_HZ,
+  );
   const [message, setMessage] = useState<string | null>(init.message);
   const [interactive, setInteractive] = useState(false);
   const { evaluation, wallMs, pending, error } = useBudget(scenario, interactive);
@@ -101,8 +111,13 @@ export function App() {
   }, []);
 
   const state = useCallback(
-    (): AppState => ({ scenario, view, ...(comparison !== undefined ? { comparison } : {}) }),
-    [scenario, view, comparison],
+    (): AppState => ({
+      scenario,
+      view,
+      phaseHz,
+      ...(comparison !== undefined ? { comparison } : {}),
+    }),
+    [scenario, view, comparison, phaseHz],
   );
 
   const writeHash = useCallback(() => {
@@ -133,6 +148,7 @@ export function App() {
         replace(r.state.scenario);
         setView(r.state.view);
         setComparison(r.state.comparison);
+        setPhaseHz(r.state.phaseHz ?? DEFAULT_PHASE_HZ);
         setMessage(null);
       } else if (!r.empty) {
         setMessage(`${r.message} Your work is kept.`);
@@ -248,6 +264,8 @@ export function App() {
                     issues={issues}
                     budget={budget}
                     valid={scenario}
+                    phaseHz={phaseHz}
+                    onPhaseHzChange={setPhaseHz}
                   />
                   <Asd value={draft} onChange={edit} issues={issues} valid={scenario} />
                   <Rotation value={draft} onChange={edit} issues={issues} />

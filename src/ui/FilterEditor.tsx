@@ -4,6 +4,7 @@
  * article's factors (eqs. 2, 3) and the phase at a frequency the user picks.
  */
 import { useId, useMemo, useState } from "react";
+import { phaseHzIssue } from "../io/hash";
 import type { Budget } from "../model/budget";
 import { NBW_FACTOR_ONE_POLE, NBW_FACTOR_TWO_POLES } from "../model/bandwidth";
 import { filterFromStages, filterPhaseAt, type Stage } from "../model/filter";
@@ -23,6 +24,9 @@ export interface FilterEditorProps {
   budget: Budget | null;
   /** The last valid scenario: phase is computed only for a valid chain. */
   valid: Scenario;
+  /** The frequency the phase is shown at (Hz), as typed: kept in the link by the shell. */
+  phaseHz: number | undefined;
+  onPhaseHzChange(next: number | undefined): void;
 }
 
 function StageFields(p: {
@@ -82,16 +86,24 @@ function StageFields(p: {
   }
 }
 
-export function FilterEditor({ value, onChange, issues, budget, valid }: FilterEditorProps) {
+export function FilterEditor({
+  value,
+  onChange,
+  issues,
+  budget,
+  valid,
+  phaseHz,
+  onPhaseHzChange,
+}: FilterEditorProps) {
   const addId = useId();
   const presetId = useId();
   const [kind, setKind] = useState<Stage["type"]>("pole");
-  const [phaseHz, setPhaseHz] = useState<number | undefined>(50);
   const stages = value.filter;
   const setStages = (filter: Stage[]) => onChange({ ...value, filter });
   const st = presetStatus(value);
+  const phaseIssue = phaseHzIssue(phaseHz);
   const phase = useMemo(() => {
-    if (!valid.filter.length || !phaseHz || !(phaseHz > 0)) return null;
+    if (!valid.filter.length || phaseHz === undefined || phaseHzIssue(phaseHz)) return null;
     return filterPhaseAt(filterFromStages(valid.filter), phaseHz);
   }, [valid.filter, phaseHz]);
   const move = (i: number, d: number) => {
@@ -221,8 +233,8 @@ export function FilterEditor({ value, onChange, issues, budget, valid }: FilterE
           <NumberField
             label="Phase at (Hz)"
             value={phaseHz}
-            onChange={setPhaseHz}
-            issue={phaseHz !== undefined && !(phaseHz > 0) ? "must be > 0" : undefined}
+            onChange={onPhaseHzChange}
+            issue={phaseIssue}
             testId="phase-frequency"
           />
           {phase && (

@@ -7,7 +7,10 @@
 import AxeBuilder from "@axe-core/playwright";
 import { expect, test, type Page } from "@playwright/test";
 import { readFileSync } from "node:fs";
+import { strToU8, zlibSync } from "fflate";
+import { base64urlFromBytes } from "../../src/io/base64url";
 import { hashFromState } from "../../src/io/hash";
+import { HASH_DICTIONARY_V1 } from "../../src/io/hashDictionary";
 import { evaluate, scenarioFrom } from "../../src/model";
 import { sig } from "../../src/ui/format";
 
@@ -432,6 +435,56 @@ test("Copy link puts the current state's link on the clipboard", async ({ browse
   await expect(p2.getByTestId("input-linear-g")).toHaveValue("0.02");
   await ctx.close();
   expect(errors).toEqual([]);
+});
+
+test("the picked phase frequency is kept in the copied link and in the kept work", async ({
+  browser,
+}) => {
+  const ctx = await browser.newContext({ permissions: ["clipboard-read", "clipboard-write"] });
+  const page = await ctx.newPage();
+  const errors = collectErrors(page);
+  await page.goto("/");
+  await expect(total(page)).toHaveText(/^0\.1495/);
+  const result = page.getByTestId("phase-result");
+  await expect(page.getByTestId("phase-frequency")).toHaveValue("50");
+  const at50 = await result.innerText();
+  await page.getByTestId("phase-frequency").fill("123.4");
+  await expect(result).not.toHaveText(at50);
+  const picked = await result.innerText();
+  await page.getByTestId("copy-link").click();
+  await expect(page.getByText(/Link copied \(\d+ characters\)/)).toBeVisible();
+  const link = await page.evaluate(() => navigator.clipboard.readText());
+  expect(new URL(link).hash.length).toBeLessThan(300);
+
+  const fresh = await browser.newContext();
+  const p2 = await fresh.newPage();
+  const errors2 = collectErrors(p2);
+  await p2.goto(link);
+  await expect(total(p2)).toHaveText(/^0\.1495/);
+  await expect(p2.getByTestId("phase-frequency")).toHaveValue("123.4");
+  await expect(p2.getByTestId("phase-result")).toHaveText(picked);
+  await fresh.close();
+
+  // reopened without a link: the kept work (localStorage) brings the frequency back
+  await page.goto("about:blank");
+  await page.goto("/");
+  await expect(page.getByTestId("phase-frequency")).toHaveValue("123.4");
+  await expect(result).toHaveText(picked);
+
+  // a tampered value is refused by name, never rendered as markup; the work is kept
+  const env = `{"s":${JSON.stringify(scenarioFrom(caseStudy))},"p":"<img src=x onerror=\\"window.__pwned=1\\">"}`;
+  const dict = { level: 9 as const, dictionary: strToU8(HASH_DICTIONARY_V1) };
+  await page.goto("/#v1." + base64urlFromBytes(zlibSync(strToU8(env), dict)));
+  await expect(page.getByTestId("scenario-error")).toContainText(
+    "p: the phase frequency must be a number of hertz",
+  );
+  await expect(page.getByTestId("phase-frequency")).toHaveValue("123.4");
+  expect(
+    await page.evaluate(() => (window as unknown as { __pwned?: number }).__pwned),
+  ).toBeUndefined();
+  await ctx.close();
+  expect(errors).toEqual([]);
+  expect(errors2).toEqual([]);
 });
 
 test("a link to a long FIR chain at 1e-12 opens on the worker's exact numbers", async ({
