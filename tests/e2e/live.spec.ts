@@ -227,7 +227,7 @@ test.describe("live capture over a fake serial port", () => {
     });
     await expect(page.getByTestId("live-status")).toHaveText(/^imported junk\.bin/);
     await expect(page.getByTestId("live-notice")).toContainText(/no samples/);
-    await expect(page.getByTestId("live-rnd")).toHaveText(/^–/);
+    await expect(page.getByTestId("live-rnd")).toHaveText(/^—/);
     await page.getByTestId("live-import").setInputFiles({
       name: "capture.log",
       mimeType: "text/plain",

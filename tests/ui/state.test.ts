@@ -4,7 +4,7 @@ import { IMU_PRESETS, scenarioFromPreset } from "../../src/catalog/imus";
 import { hashFromState } from "../../src/io/hash";
 import { WORK_KEY, workSaved, type KeyValueStore } from "../../src/io/workStore";
 import { scenarioFrom } from "../../src/model";
-import { numberFromText, sig } from "../../src/ui/format";
+import { bytesText, numberFromText, sig } from "../../src/ui/format";
 import { initialState } from "../../src/ui/initialState";
 import { presetStatus } from "../../src/ui/presetStatus";
 
@@ -81,5 +81,14 @@ describe("number text", () => {
     expect(sig(0.149512)).toBe("0.1495");
     expect(sig(1.2345e-7)).toBe("1.235e-7");
     expect(sig(NaN)).toBe("—");
+    expect(sig(null)).toBe("—");
+    expect(sig(32000, 6)).toBe("32000");
+    expect(sig(999_900)).toBe("999900");
+    expect(sig(1.5e6)).toBe("1.500e+6");
+  });
+  it("byte counts step by 1024", () => {
+    expect(bytesText(512)).toBe("512 B");
+    expect(bytesText(1536)).toBe("1.5 kB");
+    expect(bytesText(2.25 * 1024 * 1024)).toBe("2.25 MB");
   });
 });

@@ -20,7 +20,7 @@ import { formatIssues, parseScenario, type Scenario } from "../../model/scenario
 import { blobDownload } from "../download";
 import type { ViewProps } from "../views";
 import { Controls } from "./Controls";
-import { bytesText, sig } from "./format";
+import { bytesText, sig } from "../format";
 import { Plot } from "./Plot";
 import "./live.css";
 
@@ -296,7 +296,7 @@ export default function LivePanel({ scenario, budget, onScenarioChange }: ViewPr
         <dl className="live-health" aria-label="Link health">
           <dt>Sample rate</dt>
           <dd data-testid="live-rate">
-            {rate !== null ? `${sig(rate, 6)} Hz` : "– Hz (unknown)"}{" "}
+            {rate !== null ? `${sig(rate, 6)} Hz` : "— Hz (unknown)"}{" "}
             {rateFrom ? `(${rateFrom})` : ""}
           </dd>
           <dt>Dropped samples</dt>
@@ -325,14 +325,14 @@ export default function LivePanel({ scenario, budget, onScenarioChange }: ViewPr
             <dd data-testid="live-rnd">
               {gx && gx.density !== null
                 ? `${sig(gx.density)} °/s/√Hz`
-                : "– (no gyro data in the band yet)"}
+                : "— (no gyro data in the band yet)"}
             </dd>
-            <dd>model: {predDensity !== null ? `${sig(predDensity)} °/s/√Hz` : "–"}</dd>
+            <dd>model: {predDensity !== null ? `${sig(predDensity)} °/s/√Hz` : "—"}</dd>
             <dt>rms</dt>
-            <dd data-testid="live-rms">{gx ? `${sig(gx.rms)} °/s rms` : "–"}</dd>
+            <dd data-testid="live-rms">{gx ? `${sig(gx.rms)} °/s rms` : "—"}</dd>
             <dd>
               model total:{" "}
-              {budget?.totalRmsDps != null ? `${sig(budget.totalRmsDps)} °/s rms` : "–"}
+              {budget?.totalRmsDps != null ? `${sig(budget.totalRmsDps)} °/s rms` : "—"}
             </dd>
           </dl>
           <div className="live-actions">
@@ -361,7 +361,7 @@ export default function LivePanel({ scenario, budget, onScenarioChange }: ViewPr
                 <td data-testid={`live-density-${c.name}`}>
                   {c.density !== null
                     ? `${sig(c.density)} ${c.kind === "gyro" ? "°/s/√Hz" : c.kind === "accel" ? "g/√Hz" : `${c.unit}/√Hz`}`
-                    : "–"}
+                    : "—"}
                 </td>
                 <td data-testid={`live-rms-${c.name}`}>
                   {sig(c.rms)}{" "}
@@ -415,12 +415,12 @@ export default function LivePanel({ scenario, budget, onScenarioChange }: ViewPr
                     <td data-testid={`live-arw-${a.name}`}>
                       {a.arwDegPerRtH !== null
                         ? `${sig(a.arwDegPerRtH, 3)} °/√h`
-                        : "– (capture shorter than 1 s)"}
+                        : "— (capture shorter than 1 s)"}
                     </td>
                     <td data-testid={`live-bi-${a.name}`}>
                       {a.biasInstabilityDps !== null
                         ? `${sig(a.biasInstabilityDps * 3600, 3)} °/h at τ = ${sig(a.biasInstabilityTauS, 3)} s`
-                        : "– (no minimum within the capture)"}
+                        : "— (no minimum within the capture)"}
                     </td>
                   </tr>
                 ))}
