@@ -4,14 +4,19 @@
  */
 export type Trace = Record<string, unknown> & {
   name?: string;
-  x?: readonly (number | string)[];
-  y?: readonly (number | string)[];
+  // null leaves a gap; a multicategory axis takes arrays of labels
+  x?: readonly unknown[];
+  y?: readonly unknown[];
 };
 export type Layout = Record<string, unknown>;
 
-export interface Figure {
+/** What every chart draws: Plotly's traces and layout. */
+export interface PlotFigure {
   data: Trace[];
   layout: Layout;
+}
+
+export interface Figure extends PlotFigure {
   /** The figure's numbers, one row per point: series, x, y with units in the header. */
   csv: string;
 }

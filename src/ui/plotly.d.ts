@@ -1,3 +1,3 @@
-// plotly.js-basic-dist-min ships no types; each chart component (Chart.tsx, live/Plot.tsx,
-// compare) narrows the few calls it makes.
+// plotly.js-basic-dist-min ships no types; src/ui/plot/plotly.ts narrows the few calls
+// the app makes.
 declare module "plotly.js-basic-dist-min";

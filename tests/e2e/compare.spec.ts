@@ -258,7 +258,7 @@ test("the bandwidth trade marks the cutoff that meets the target with the least 
   // the ADIS16470 has no linear-g or misalignment figure: the trade says it is a lower bound
   await expect(page.getByTestId("trade-incomplete")).toContainText("lower bounds");
   const chart = page.getByTestId("trade-chart");
-  await expect(chart).toHaveAttribute("data-drawn", "yes");
+  await expect(chart.locator(".plot")).toHaveAttribute("data-drawn", /\d/);
   await expect(chart.locator(".annotation-text").filter({ hasText: /^best/ })).toHaveCount(1);
   // the marker is a vertical line shape at the cutoff
   await expect(chart.locator(".shapelayer path")).not.toHaveCount(0);
@@ -284,7 +284,7 @@ test("three axes: one stacked bar per gyro; the x gyro is the single-axis answer
     .toBeGreaterThan(total(t[2]));
   expect(total((await axisRows.allInnerTexts())[0])).toBeCloseTo(0.1495, 4);
   const chart = page.getByTestId("axes-chart");
-  await expect(chart).toHaveAttribute("data-drawn", "yes");
+  await expect(chart.locator(".plot")).toHaveAttribute("data-drawn", /\d/);
   for (const g of ["x gyro", "y gyro", "z gyro"])
     await expect(chart.locator("svg").getByText(g, { exact: true }).first()).toBeAttached();
 });

@@ -113,7 +113,7 @@ test("32 kHz x 6 channels for 60 s in real time: no drop, no long task, spectra 
   });
   const t0 = await page.evaluate(() => performance.now());
   const seq0 = Number(await page.getByTestId("live-spectra-rate").getAttribute("data-seq"));
-  const draws0 = Number(await page.getByTestId("live-gyro-plot").getAttribute("data-draws"));
+  const draws0 = Number(await page.getByTestId("live-gyro-plot").getAttribute("data-drawn"));
   const feeding = page.evaluate(([u, bps]) => window.__fakeSerial.stream(u, bps, 10), [
     url,
     bytes.length / SECONDS,
@@ -128,7 +128,7 @@ test("32 kHz x 6 channels for 60 s in real time: no drop, no long task, spectra 
   const trace = await browser.stopTracing();
   if (process.env.LIVE_PERF_TRACE) writeFileSync(process.env.LIVE_PERF_TRACE, trace);
   const seq1 = Number(await page.getByTestId("live-spectra-rate").getAttribute("data-seq"));
-  const draws1 = Number(await page.getByTestId("live-gyro-plot").getAttribute("data-draws"));
+  const draws1 = Number(await page.getByTestId("live-gyro-plot").getAttribute("data-drawn"));
   // the first seconds hold the charts' first full draws with data (new traces, axes,
   // ranges): reported apart; the assertion is on the steady state after them
   const STARTUP_MS = 2000;

@@ -1,11 +1,9 @@
 /** Plotly figure shapes shared by the compare view's pure builders. */
 import type { TermId } from "../../model/budget";
+import type { PlotFigure, Trace } from "../figure";
 
-export type Trace = Record<string, unknown>;
-export interface Figure {
-  data: Trace[];
-  layout: Record<string, unknown>;
-}
+export type { Trace };
+export type Figure = PlotFigure;
 
 export const TERM_ORDER: TermId[] = ["inherent", "vibration", "misalignment"];
 export const TERM_LABEL: Record<TermId, string> = {

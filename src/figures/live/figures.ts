@@ -4,11 +4,9 @@
  * spectrum redrawn five times a second would cost the page more than it shows.
  */
 import type { AllanChannel, LiveSnapshot } from "../../live/protocol";
+import type { PlotFigure } from "../figure";
 
-export interface Figure {
-  data: Record<string, unknown>[];
-  layout: Record<string, unknown>;
-}
+export type Figure = PlotFigure;
 
 const COLORS: Record<string, string> = {
   x: "#1f77b4",

@@ -5,6 +5,7 @@
  * types the app draws: 359 KB gzip against the full bundle's 1.38 MB, and
  * fewer registered modules for Plotly's defaults pass on every redraw.
  */
+
 /** A plot element after Plotly has drawn into it: it emits Plotly's events. */
 export interface PlotlyElement extends HTMLElement {
   on?(event: string, handler: () => void): void;
@@ -14,9 +15,10 @@ export interface PlotlyElement extends HTMLElement {
 export interface PlotlyApi {
   animate(el: HTMLElement, frame: unknown, opts: unknown): Promise<unknown>;
   react(el: HTMLElement, data: unknown[], layout: unknown, config?: unknown): Promise<unknown>;
+  relayout(el: HTMLElement, update: Record<string, unknown>): Promise<unknown>;
   purge(el: HTMLElement): void;
   downloadImage(el: HTMLElement, opts: { format: string; filename: string }): Promise<unknown>;
-  Plots: { resize(el: HTMLElement): void };
+  Plots: { resize(el: HTMLElement): unknown };
 }
 
 let loading: Promise<PlotlyApi> | null = null;

@@ -1,0 +1,153 @@
+/**
+ * One figure onto one plot element, as cheaply as Plotly allows: when only
+ * the traces' numbers moved since the last draw, Plotly.animate moves the
+ * paths (axes, ticks and text stay; about half the cost of a redraw);
+ * anything else takes a full Plotly.react. Every chart of every view draws
+ * through here.
+ */
+import type { Layout, PlotFigure } from "../../figures/figure";
+import type { PlotlyApi, PlotlyElement } from "./plotly";
+
+export interface DrawOptions {
+  /** The PNG file name (modebar camera). */
+  name: string;
+  /** Overrides the layout's height (px). */
+  height?: number;
+}
+
+/** A draw overtaken by a newer one: no failure, the newer one draws. */
+export class DrawInterrupted extends Error {
+  constructor() {
+    super("interrupted by a newer draw");
+  }
+}
+
+/** Whether the draw kept the chart's shape (animate) or redrew it (react). */
+export type DrawKind = "animate" | "react";
+
+/** The array values that may change without a redraw. */
+const MOVING = ["x", "y", "customdata"] as const;
+
+/**
+ * Everything about a figure but its numbers, and hover: while it stays the
+ * same, the next figure is an animation of the last one.
+ */
+export function shapeKeyOf(f: PlotFigure): string {
+  const { hovermode: _hover, ...layout } = f.layout;
+  return JSON.stringify([
+    layout,
+    f.data.map((t) => {
+      const { x: _x, y: _y, customdata: _c, ...rest } = t;
+      return rest;
+    }),
+  ]);
+}
+
+/**
+ * Tick labels may overflow the plot: Plotly's default ("hide past div")
+ * measures every label with getBoundingClientRect on each axis draw, half of
+ * a log axis's cost; the margins already leave room for them.
+ */
+export function layoutForDrawing(layout: Layout, height?: number): Layout {
+  const out: Layout = { ...layout };
+  for (const k of Object.keys(out)) {
+    const axis = out[k];
+    if (/^[xy]axis\d*$/.test(k) && axis && typeof axis === "object") {
+      out[k] = { ticklabeloverflow: "allow", ...(axis as Layout) };
+    }
+  }
+  if (height !== undefined) out.height = height;
+  return out;
+}
+
+const FAST = {
+  transition: { duration: 0 },
+  frame: { duration: 0, redraw: false },
+  mode: "immediate",
+};
+
+const CONFIG = {
+  responsive: true,
+  displaylogo: false,
+  modeBarButtonsToRemove: ["select2d", "lasso2d"],
+};
+
+interface Drawn {
+  key: string;
+  hover: unknown;
+}
+const drawnOn = new WeakMap<HTMLElement, Drawn>();
+
+/**
+ * Plotly.animate moves the traces in the microtasks after the call and says
+ * so with plotly_animated, still before the browser paints; its promise
+ * resolves only after a timeout past that paint. The chart counts as drawn at
+ * the event (whichever comes first), so what waits on a draw (the drag
+ * handler, the next figure, a test) does not wait a frame more than the
+ * pixels do.
+ */
+function animated(P: PlotlyApi, el: PlotlyElement, data: unknown[]): Promise<void> {
+  return new Promise<void>((resolve, reject) => {
+    const done = () => {
+      el.removeListener?.("plotly_animated", done);
+      resolve();
+    };
+    el.on?.("plotly_animated", done);
+    P.animate(el, { data, traces: data.map((_, i) => i) }, FAST).then(done, (e: unknown) => {
+      el.removeListener?.("plotly_animated", done);
+      reject(e);
+    });
+  });
+}
+
+/** Draws `figure` on `el`; resolves when the chart shows it. */
+export async function figureDrawn(
+  P: PlotlyApi,
+  el: PlotlyElement,
+  figure: PlotFigure,
+  opts: DrawOptions,
+): Promise<DrawKind> {
+  const key = shapeKeyOf(figure) + (opts.height ?? "");
+  const hover = figure.layout.hovermode;
+  const last = drawnOn.get(el);
+  if (last && last.key === key && figure.data.length > 0) {
+    const data = figure.data.map((t) => {
+      const moving: Record<string, unknown> = {};
+      for (const k of MOVING) if (t[k] !== undefined) moving[k] = t[k];
+      return moving;
+    });
+    try {
+      await animated(P, el, data);
+    } catch {
+      // cut short by a newer animation (Plotly rejects with nothing): the next draw
+      // starts from scratch
+      drawnOn.delete(el);
+      throw new DrawInterrupted();
+    }
+    // hover on or off is a modebar-level change in Plotly, not a redraw
+    if (last.hover !== hover) {
+      last.hover = hover;
+      await P.relayout(el, { hovermode: hover });
+    }
+    return "animate";
+  }
+  drawnOn.set(el, { key, hover });
+  try {
+    await P.react(el, figure.data, layoutForDrawing(figure.layout, opts.height), {
+      ...CONFIG,
+      toImageButtonOptions: { filename: opts.name },
+    });
+  } catch (e) {
+    drawnOn.delete(el);
+    throw e;
+  }
+  return "react";
+}
+
+/** Whether `el` holds a drawn chart (a resize is worth doing). */
+export const chartDrawn = (el: HTMLElement): boolean => drawnOn.has(el);
+
+/** Forgets `el` (it is being purged). */
+export function chartForgotten(el: HTMLElement): void {
+  drawnOn.delete(el);
+}

@@ -1,0 +1,120 @@
+import { describe, expect, it } from "vitest";
+import type { PlotFigure } from "../../src/figures/figure";
+import { DrawInterrupted, figureDrawn, layoutForDrawing, shapeKeyOf } from "../../src/ui/plot/draw";
+import type { PlotlyApi, PlotlyElement } from "../../src/ui/plot/plotly";
+
+const fig = (y: number[], layout: Record<string, unknown> = {}): PlotFigure => ({
+  data: [{ type: "scatter", name: "a", x: [1, 2, 3], y, line: { color: "#000" } }],
+  layout: { yaxis: { type: "log", range: [-3, 0] }, hovermode: "closest", ...layout },
+});
+
+/** Records the calls a draw makes; animate fires plotly_animated as Plotly does. */
+function fakePlotly(opts: { animateFails?: boolean } = {}) {
+  const calls: string[] = [];
+  const handlers = new Map<string, Set<() => void>>();
+  const el = {
+    on(ev: string, h: () => void) {
+      if (!handlers.has(ev)) handlers.set(ev, new Set());
+      handlers.get(ev)!.add(h);
+    },
+    removeListener(ev: string, h: () => void) {
+      handlers.get(ev)?.delete(h);
+    },
+  } as unknown as PlotlyElement;
+  const P = {
+    react: async (_el: unknown, _d: unknown, layout: unknown) => {
+      calls.push(`react ${JSON.stringify(layout)}`);
+    },
+    animate: (_el: unknown, frame: { data: unknown[] }) => {
+      calls.push(`animate ${JSON.stringify(frame.data)}`);
+      if (opts.animateFails) return Promise.reject(undefined);
+      queueMicrotask(() => handlers.get("plotly_animated")?.forEach((h) => h()));
+      // the real promise resolves a timeout after the event
+      return new Promise((r) => setTimeout(r, 5));
+    },
+    relayout: async (_el: unknown, u: unknown) => {
+      calls.push(`relayout ${JSON.stringify(u)}`);
+    },
+    purge() {},
+    downloadImage: async () => undefined,
+    Plots: { resize() {} },
+  } as unknown as PlotlyApi;
+  return { P, el, calls, listeners: () => handlers.get("plotly_animated")?.size ?? 0 };
+}
+
+describe("shapeKeyOf", () => {
+  it("ignores the numbers and hover, and sees everything else", () => {
+    const k = shapeKeyOf(fig([1, 2, 3]));
+    expect(shapeKeyOf(fig([4, 5, 6]))).toBe(k);
+    expect(shapeKeyOf(fig([1, 2, 3], { hovermode: false }))).toBe(k);
+    expect(shapeKeyOf(fig([1, 2, 3], { yaxis: { type: "log", range: [-4, 0] } }))).not.toBe(k);
+    const restyled = fig([1, 2, 3]);
+    restyled.data[0].line = { color: "#f00" };
+    expect(shapeKeyOf(restyled)).not.toBe(k);
+  });
+});
+
+describe("layoutForDrawing", () => {
+  it("lets tick labels overflow on every axis unless the figure says otherwise", () => {
+    const l = layoutForDrawing({
+      xaxis: { type: "log" },
+      yaxis2: { overlaying: "y" },
+      yaxis: { ticklabeloverflow: "hide past domain" },
+      legend: { x: 0 },
+    });
+    expect(l.xaxis).toEqual({ type: "log", ticklabeloverflow: "allow" });
+    expect(l.yaxis2).toEqual({ overlaying: "y", ticklabeloverflow: "allow" });
+    expect(l.yaxis).toEqual({ ticklabeloverflow: "hide past domain" });
+    expect(l.legend).toEqual({ x: 0 });
+  });
+  it("overrides the height when asked, and leaves the figure's layout alone", () => {
+    const layout = { height: 300, xaxis: {} };
+    expect(layoutForDrawing(layout, 420).height).toBe(420);
+    expect(layout).toEqual({ height: 300, xaxis: {} });
+  });
+});
+
+describe("figureDrawn", () => {
+  it("redraws the first figure, animates new numbers, redraws a new shape", async () => {
+    const { P, el, calls, listeners } = fakePlotly();
+    expect(await figureDrawn(P, el, fig([1, 2, 3]), { name: "t" })).toBe("react");
+    expect(await figureDrawn(P, el, fig([2, 3, 4]), { name: "t" })).toBe("animate");
+    expect(calls[1]).toBe('animate [{"x":[1,2,3],"y":[2,3,4]}]');
+    expect(listeners()).toBe(0);
+    const wider = fig([2, 3, 4], { yaxis: { type: "log", range: [-5, 0] } });
+    expect(await figureDrawn(P, el, wider, { name: "t" })).toBe("react");
+    expect(calls[2]).toContain('"ticklabeloverflow":"allow"');
+  });
+  it("resolves at plotly_animated, before the animate promise", async () => {
+    const { P, el } = fakePlotly();
+    await figureDrawn(P, el, fig([1, 2, 3]), { name: "t" });
+    let settled = false;
+    const p = figureDrawn(P, el, fig([3, 2, 1]), { name: "t" }).then(() => (settled = true));
+    await new Promise((r) => setTimeout(r, 0));
+    expect(settled).toBe(true);
+    await p;
+  });
+  it("turns hover on or off with a relayout, not a redraw", async () => {
+    const { P, el, calls } = fakePlotly();
+    await figureDrawn(P, el, fig([1, 2, 3], { hovermode: false }), { name: "t" });
+    expect(await figureDrawn(P, el, fig([1, 2, 4]), { name: "t" })).toBe("animate");
+    expect(calls.slice(1)).toEqual([
+      'animate [{"x":[1,2,3],"y":[1,2,4]}]',
+      'relayout {"hovermode":"closest"}',
+    ]);
+  });
+  it("an interrupted animation is DrawInterrupted, and the next draw starts over", async () => {
+    const { P, el, calls } = fakePlotly({ animateFails: true });
+    await figureDrawn(P, el, fig([1, 2, 3]), { name: "t" });
+    await expect(figureDrawn(P, el, fig([1, 2, 4]), { name: "t" })).rejects.toBeInstanceOf(
+      DrawInterrupted,
+    );
+    expect(await figureDrawn(P, el, fig([1, 2, 5]), { name: "t" })).toBe("react");
+    expect(calls.filter((c) => c.startsWith("react"))).toHaveLength(2);
+  });
+  it("a height change is a new shape", async () => {
+    const { P, el } = fakePlotly();
+    await figureDrawn(P, el, fig([1, 2, 3]), { name: "t", height: 300 });
+    expect(await figureDrawn(P, el, fig([1, 2, 3]), { name: "t", height: 400 })).toBe("react");
+  });
+});
