@@ -2,7 +2,9 @@
  * The live pipeline under load: a fake port delivering 32 kHz x 6 channels of
  * int16 binary frames in real time for 60 s. The page must drop nothing, keep
  * every main-thread task under 50 ms and refresh the spectra 5 times a second
- * or more, from the charts' first draw on (the first 2 s are reported apart).
+ * or more, from the first sample on: the charts' first draws with data count
+ * (the first 2 s are also reported apart). Plotly's one-off load comes with
+ * the panel, before the port delivers anything.
  * Task lengths come twice: PerformanceObserver 'longtask' (wall time) and a
  * Chrome trace (the main thread's own CPU time per task). The figures go to
  * docs/performance.md by hand from the LIVE-PERF line.
@@ -105,8 +107,11 @@ test("32 kHz x 6 channels for 60 s in real time: no drop, no long task, spectra 
   await page.getByTestId("live-nperseg").selectOption("8192");
   await page.getByTestId("live-connect").click();
   await expect(page.getByTestId("live-status")).toHaveText(/^connected/);
-  // let the first chart draw (Plotly's one-off load) happen before the clock starts
-  await page.waitForTimeout(1500);
+  // Plotly's one-off load (parsing its bundle) comes with the panel, before any data: the
+  // clock starts once the empty charts are drawn
+  for (const id of ["live-gyro-plot", "live-accel-plot"])
+    await expect(page.getByTestId(id)).toHaveAttribute("data-drawn", /\d/, { timeout: 20_000 });
+  await page.waitForTimeout(300);
 
   await browser.startTracing(page, {
     categories: ["toplevel", "disabled-by-default-devtools.timeline"],
@@ -130,7 +135,7 @@ test("32 kHz x 6 channels for 60 s in real time: no drop, no long task, spectra 
   const seq1 = Number(await page.getByTestId("live-spectra-rate").getAttribute("data-seq"));
   const draws1 = Number(await page.getByTestId("live-gyro-plot").getAttribute("data-drawn"));
   // the first seconds hold the charts' first full draws with data (new traces, axes,
-  // ranges): reported apart; the assertion is on the steady state after them
+  // ranges): reported apart as well, and asserted with the rest
   const STARTUP_MS = 2000;
   const startup = await page.evaluate(
     ([a, b]) => window.__longTasks.filter((t) => t.start >= a && t.start < b),
@@ -138,7 +143,7 @@ test("32 kHz x 6 channels for 60 s in real time: no drop, no long task, spectra 
   );
   const long = await page.evaluate(
     (start) => window.__longTasks.filter((t) => t.start >= start),
-    t0 + STARTUP_MS,
+    t0,
   );
   const all = await page.evaluate(() => window.__longTasks);
   const frames = await page.evaluate(
@@ -168,8 +173,8 @@ test("32 kHz x 6 channels for 60 s in real time: no drop, no long task, spectra 
     chartDrawsPerS: Number(drawsPerS.toFixed(2)),
     fullRedraws: { gyro: Number(fullDraws), accel: Number(fullAccel) },
     startupLongTasksMs: startup.map((t) => Math.round(t.duration)),
-    steadyLongTasks: long.length,
-    steadyLongestTaskMs: longest,
+    longTasks: long.length,
+    longestTaskMs: longest,
     longTasksWholePage: all.map((t) => Math.round(t.duration)),
     dropped,
     corrupt,
@@ -192,8 +197,8 @@ test("32 kHz x 6 channels for 60 s in real time: no drop, no long task, spectra 
   expect(corrupt).toBe(0);
   expect(spectraPerS).toBeGreaterThanOrEqual(5);
   expect(drawsPerS).toBeGreaterThanOrEqual(5);
-  // the page's own cost: no main-thread task used 50 ms of CPU after the start-up
-  expect(steady.longestCpuMs).toBeLessThan(50);
+  // the page's own cost: no main-thread task used 50 ms of CPU, first draws included
+  expect(whole.longestCpuMs).toBeLessThan(50);
   // Wall time is what a user feels, but on a machine shared with other work it
   // stretches with their load: asserted when the machine is not oversubscribed,
   // reported either way.

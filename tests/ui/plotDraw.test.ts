@@ -112,6 +112,14 @@ describe("figureDrawn", () => {
     expect(await figureDrawn(P, el, fig([1, 2, 5]), { name: "t" })).toBe("react");
     expect(calls.filter((c) => c.startsWith("react"))).toHaveLength(2);
   });
+  it("the same empty chart again draws nothing; an empty chart with a new shape redraws", async () => {
+    const { P, el, calls } = fakePlotly();
+    const empty = (range: number[]): PlotFigure => ({ data: [], layout: { yaxis: { range } } });
+    expect(await figureDrawn(P, el, empty([0, 1]), { name: "t" })).toBe("react");
+    expect(await figureDrawn(P, el, empty([0, 1]), { name: "t" })).toBe("none");
+    expect(await figureDrawn(P, el, empty([0, 2]), { name: "t" })).toBe("react");
+    expect(calls).toHaveLength(2);
+  });
   it("a height change is a new shape", async () => {
     const { P, el } = fakePlotly();
     await figureDrawn(P, el, fig([1, 2, 3]), { name: "t", height: 300 });

@@ -79,10 +79,11 @@ export function Plot({
               performance.measure(`chart ${name}`, { start: t0 });
               if (!live) return;
               drawn.current = figure;
+              setReady(true);
+              if (kind === "none") return;
               if (kind === "react")
                 node.dataset.fullDraws = String(Number(node.dataset.fullDraws ?? 0) + 1);
               node.dataset.drawn = String(Number(node.dataset.drawn ?? 0) + 1);
-              setReady(true);
               onDrawnRef.current?.(node);
             },
             (e: unknown) => {

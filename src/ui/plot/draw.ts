@@ -22,8 +22,8 @@ export class DrawInterrupted extends Error {
   }
 }
 
-/** Whether the draw kept the chart's shape (animate) or redrew it (react). */
-export type DrawKind = "animate" | "react";
+/** Whether the draw kept the chart's shape (animate), redrew it (react) or had nothing to do. */
+export type DrawKind = "animate" | "react" | "none";
 
 /** The array values that may change without a redraw. */
 const MOVING = ["x", "y", "customdata"] as const;
@@ -110,6 +110,8 @@ export async function figureDrawn(
   const key = shapeKeyOf(figure) + (opts.height ?? "");
   const hover = figure.layout.hovermode;
   const last = drawnOn.get(el);
+  // the same empty chart again (a panel waiting for data re-renders): nothing to draw
+  if (last && last.key === key && figure.data.length === 0 && last.hover === hover) return "none";
   if (last && last.key === key && figure.data.length > 0) {
     const data = figure.data.map((t) => {
       const moving: Record<string, unknown> = {};
