@@ -43,6 +43,14 @@ async function drawCharts(page: Page) {
   await page.evaluate(() => window.scrollTo(0, 0));
 }
 
+/** axe-core's serious and critical violations on the page, each with where it is. */
+async function seriousAxeViolations(page: Page) {
+  const r = await new AxeBuilder({ page }).analyze();
+  return r.violations
+    .filter((v) => v.impact === "serious" || v.impact === "critical")
+    .map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`);
+}
+
 /** The address bar once the app has written the current state into it. */
 async function hashFor(page: Page, not?: string) {
   await expect.poll(() => new URL(page.url()).hash).toMatch(/^#v1\./);
@@ -411,12 +419,80 @@ test("accessibility: no serious or critical axe violations on the budget view", 
   await drawCharts(page);
   await page.getByText("Paste or load breakpoints").click();
   await page.getByText("Estimate from mechanical tolerances").click();
-  const r = await new AxeBuilder({ page }).analyze();
-  const bad = r.violations.filter((v) => v.impact === "serious" || v.impact === "critical");
-  expect(bad.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`)).toEqual(
-    [],
-  );
+  expect(await seriousAxeViolations(page)).toEqual([]);
 });
+
+for (const [name, viewport] of [
+  ["phone", { width: 390, height: 844 }],
+  ["narrow laptop", { width: 1024, height: 700 }],
+] as const) {
+  test(`narrow layout (${name}, ${viewport.width}x${viewport.height}): no sideways scroll, every form and chart reachable, no serious axe violations`, async ({
+    browser,
+  }) => {
+    const ctx = await browser.newContext({ viewport });
+    const page = await ctx.newPage();
+    const errors = collectErrors(page);
+    await page.goto("/");
+    await expect(total(page)).toHaveText(/^0\.1495/);
+    await settled(page);
+    await drawCharts(page);
+    await page.getByText("Paste or load breakpoints").click();
+    await page.getByText("Estimate from mechanical tolerances").click();
+    const width = () =>
+      page.evaluate(() => ({
+        scroll: document.scrollingElement!.scrollWidth,
+        inner: window.innerWidth,
+      }));
+    const w = await width();
+    expect(w.scroll, "the page scrolls sideways").toBeLessThanOrEqual(w.inner);
+    // nothing spills out of its card either (a table wider than the forms' column)
+    const spilled = await page.evaluate(() =>
+      [...document.querySelectorAll<HTMLElement>(".card, .chart")]
+        .filter((e) => e.scrollWidth > e.clientWidth + 1)
+        .map((e) => e.querySelector("legend, h2, figcaption")?.textContent ?? e.className),
+    );
+    expect(spilled).toEqual([]);
+    // every form and chart can be scrolled to and lies inside the viewport's width
+    for (const id of [
+      "imu-preset",
+      "input-output-noise",
+      "filter-stages",
+      "add-stage",
+      "phase-frequency",
+      "asd-table",
+      "asd-paste",
+      "input-rotation-amplitude",
+      "input-misalignment",
+      "tol",
+      "chart-contributions",
+      "chart-asd",
+      "chart-filter",
+      "copy-link",
+    ]) {
+      const el = page.getByTestId(id);
+      await el.scrollIntoViewIfNeeded();
+      await expect(el, id).toBeInViewport();
+      const box = (await el.boundingBox())!;
+      expect(box.x, `${id} starts inside the page`).toBeGreaterThanOrEqual(0);
+      expect(box.x + box.width, `${id} ends inside the page`).toBeLessThanOrEqual(w.inner);
+    }
+    // and the forms work at this width: the last breakpoint's delete button is not covered
+    await page.getByRole("button", { name: "delete row 2" }).click({ trial: true });
+    await page.getByTestId("input-output-noise").fill("0.2");
+    await expect(total(page)).toHaveText(/^0\.2101/);
+    await page.getByTestId("input-output-noise").fill("0.135");
+    await expect(total(page)).toHaveText(/^0\.1495/);
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await page.screenshot({
+      path: `${SCREENS}/narrow-${viewport.width}x${viewport.height}.png`,
+      fullPage: true,
+    });
+    expect(await seriousAxeViolations(page)).toEqual([]);
+    expect((await width()).scroll).toBeLessThanOrEqual(w.inner);
+    await ctx.close();
+    expect(errors).toEqual([]);
+  });
+}
 
 test("Copy link puts the current state's link on the clipboard", async ({ browser }) => {
   const ctx = await browser.newContext({ permissions: ["clipboard-read", "clipboard-write"] });
@@ -470,6 +546,9 @@ test("the picked phase frequency is kept in the copied link and in the kept work
   await page.goto("/");
   await expect(page.getByTestId("phase-frequency")).toHaveValue("123.4");
   await expect(result).toHaveText(picked);
+  // the kept work is written back to the address bar first (a link pasted before that write
+  // would be overwritten by it)
+  await hashFor(page);
 
   // a tampered value is refused by name, never rendered as markup; the work is kept
   const env = `{"s":${JSON.stringify(scenarioFrom(caseStudy))},"p":"<img src=x onerror=\\"window.__pwned=1\\">"}`;
