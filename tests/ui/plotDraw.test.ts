@@ -22,8 +22,8 @@ function fakePlotly(opts: { animateFails?: boolean } = {}) {
     },
   } as unknown as PlotlyElement;
   const P = {
-    react: async (_el: unknown, _d: unknown, layout: unknown) => {
-      calls.push(`react ${JSON.stringify(layout)}`);
+    react: async (_el: unknown, data: { y?: unknown }[], layout: unknown) => {
+      calls.push(`react ${JSON.stringify(layout)} y ${JSON.stringify(data.map((t) => t.y))}`);
     },
     animate: (_el: unknown, frame: { data: unknown[] }) => {
       calls.push(`animate ${JSON.stringify(frame.data)}`);
@@ -119,6 +119,36 @@ describe("figureDrawn", () => {
     expect(await figureDrawn(P, el, empty([0, 1]), { name: "t" })).toBe("none");
     expect(await figureDrawn(P, el, empty([0, 2]), { name: "t" })).toBe("react");
     expect(calls).toHaveLength(2);
+  });
+  it("split: the frame with empty traces now, the numbers by animation at their turn", async () => {
+    const turns: { go(): void; drop(): void }[] = [];
+    const split = () =>
+      new Promise<void>((go, no) => turns.push({ go, drop: () => no(new Error("replaced")) }));
+    const { P, el, calls } = fakePlotly();
+    const p = figureDrawn(P, el, fig([1, 2, 3]), { name: "t", split });
+    await new Promise((r) => setTimeout(r, 0));
+    expect(calls).toHaveLength(1);
+    expect(calls[0]).toMatch(/^react /);
+    expect(calls[0]).toMatch(/ y \[\[\]\]$/);
+    turns.shift()!.go();
+    expect(await p).toBe("react");
+    expect(calls[1]).toBe('animate [{"x":[1,2,3],"y":[1,2,3]}]');
+    // the numbers' turn given to a newer draw: the older one gives way
+    const wider = (y: number[]) => fig(y, { yaxis: { type: "log", range: [-6, 0] } });
+    const older = figureDrawn(P, el, wider([1, 2, 3]), { name: "t", split });
+    await new Promise((r) => setTimeout(r, 0));
+    turns.shift()!.drop();
+    await expect(older).rejects.toBeInstanceOf(DrawInterrupted);
+    expect(await figureDrawn(P, el, wider([4, 5, 6]), { name: "t", split })).toBe("animate");
+    expect(calls.at(-1)).toBe('animate [{"x":[1,2,3],"y":[4,5,6]}]');
+    // a newer draw that overtakes while the turn is pending: the older one still gives way
+    const narrower = (y: number[]) => fig(y, { yaxis: { type: "log", range: [-2, 0] } });
+    const third = figureDrawn(P, el, narrower([1, 1, 1]), { name: "t", split });
+    await new Promise((r) => setTimeout(r, 0));
+    expect(await figureDrawn(P, el, narrower([2, 2, 2]), { name: "t", split })).toBe("animate");
+    turns.shift()!.go();
+    await expect(third).rejects.toBeInstanceOf(DrawInterrupted);
+    expect(calls.at(-1)).toBe('animate [{"x":[1,2,3],"y":[2,2,2]}]');
   });
   it("a height change is a new shape", async () => {
     const { P, el } = fakePlotly();

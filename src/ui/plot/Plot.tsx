@@ -8,7 +8,7 @@
 import { useEffect, useRef, useState } from "react";
 import type { PlotFigure } from "../../figures/figure";
 import { DrawInterrupted, chartDrawn, chartForgotten, figureDrawn } from "./draw";
-import { paceCancelled, paced } from "./pace";
+import { paceCancelled, paced, pacedTurn } from "./pace";
 import { plotly, type PlotlyElement } from "./plotly";
 
 export interface PlotProps {
@@ -23,7 +23,10 @@ export interface PlotProps {
    * draws then, so typing never waits on charts nobody sees.
    */
   lazy?: boolean;
-  /** One draw per animation frame with the other paced charts (see pace.ts). */
+  /**
+   * One draw per animation frame with the other paced charts (see pace.ts),
+   * and a full redraw split over two frames (see draw.ts): for a stream.
+   */
   paced?: boolean;
   /** Called with the plot element after every draw. */
   onDrawn?(el: HTMLElement): void;
@@ -74,7 +77,11 @@ export function Plot({
         const job = () => {
           if (!live) return;
           const t0 = performance.now();
-          figureDrawn(P, node, figure, { name, height }).then(
+          figureDrawn(P, node, figure, {
+            name,
+            height,
+            split: isPaced ? () => pacedTurn(node) : undefined,
+          }).then(
             (kind) => {
               performance.measure(`chart ${name}`, { start: t0 });
               if (!live) return;

@@ -13,6 +13,12 @@ export interface DrawOptions {
   name: string;
   /** Overrides the layout's height (px). */
   height?: number;
+  /**
+   * Splits a full redraw with data in two: the chart's frame (axes, ticks,
+   * empty traces) now, its numbers by animation when this resolves (a later
+   * frame). A stream's charts keep every task short, at the cost of a frame.
+   */
+  split?: () => Promise<void>;
 }
 
 /** A draw overtaken by a newer one: no failure, the newer one draws. */
@@ -100,6 +106,34 @@ function animated(P: PlotlyApi, el: PlotlyElement, data: unknown[]): Promise<voi
   });
 }
 
+/** The numbers of each trace: what an animation moves. */
+const movingOf = (figure: PlotFigure) =>
+  figure.data.map((t) => {
+    const moving: Record<string, unknown> = {};
+    for (const k of MOVING) if (t[k] !== undefined) moving[k] = t[k];
+    return moving;
+  });
+
+/** The latest draw asked of each element: an older one still waiting gives way. */
+const generation = new WeakMap<HTMLElement, number>();
+
+async function moved(P: PlotlyApi, el: PlotlyElement, figure: PlotFigure, last: Drawn) {
+  try {
+    await animated(P, el, movingOf(figure));
+  } catch {
+    // cut short by a newer animation (Plotly rejects with nothing): the next draw
+    // starts from scratch
+    drawnOn.delete(el);
+    throw new DrawInterrupted();
+  }
+  // hover on or off is a modebar-level change in Plotly, not a redraw
+  const hover = figure.layout.hovermode;
+  if (last.hover !== hover) {
+    last.hover = hover;
+    await P.relayout(el, { hovermode: hover });
+  }
+}
+
 /** Draws `figure` on `el`; resolves when the chart shows it. */
 export async function figureDrawn(
   P: PlotlyApi,
@@ -107,41 +141,42 @@ export async function figureDrawn(
   figure: PlotFigure,
   opts: DrawOptions,
 ): Promise<DrawKind> {
+  const gen = (generation.get(el) ?? 0) + 1;
+  generation.set(el, gen);
   const key = shapeKeyOf(figure) + (opts.height ?? "");
   const hover = figure.layout.hovermode;
   const last = drawnOn.get(el);
   // the same empty chart again (a panel waiting for data re-renders): nothing to draw
   if (last && last.key === key && figure.data.length === 0 && last.hover === hover) return "none";
   if (last && last.key === key && figure.data.length > 0) {
-    const data = figure.data.map((t) => {
-      const moving: Record<string, unknown> = {};
-      for (const k of MOVING) if (t[k] !== undefined) moving[k] = t[k];
-      return moving;
-    });
-    try {
-      await animated(P, el, data);
-    } catch {
-      // cut short by a newer animation (Plotly rejects with nothing): the next draw
-      // starts from scratch
-      drawnOn.delete(el);
-      throw new DrawInterrupted();
-    }
-    // hover on or off is a modebar-level change in Plotly, not a redraw
-    if (last.hover !== hover) {
-      last.hover = hover;
-      await P.relayout(el, { hovermode: hover });
-    }
+    await moved(P, el, figure, last);
     return "animate";
   }
-  drawnOn.set(el, { key, hover });
+  // a split redraw: the frame (axes, ticks, empty traces) in this frame, the numbers by
+  // animation in the next, so neither task carries the whole first draw
+  const split = opts.split && figure.data.some((t) => (t.x?.length ?? 0) > 0);
+  const drawnNow = split
+    ? figure.data.map((t) => ({ ...t, x: [], y: [], customdata: undefined }))
+    : figure.data;
+  const drawn: Drawn = { key, hover };
+  drawnOn.set(el, drawn);
   try {
-    await P.react(el, figure.data, layoutForDrawing(figure.layout, opts.height), {
+    await P.react(el, drawnNow, layoutForDrawing(figure.layout, opts.height), {
       ...CONFIG,
       toImageButtonOptions: { filename: opts.name },
     });
   } catch (e) {
     drawnOn.delete(el);
     throw e;
+  }
+  if (split) {
+    try {
+      await opts.split!();
+    } catch {
+      throw new DrawInterrupted();
+    }
+    if (generation.get(el) !== gen) throw new DrawInterrupted();
+    await moved(P, el, figure, drawn);
   }
   return "react";
 }
