@@ -51,7 +51,7 @@ function record(key: (typeof ORDER)[number], line: string, ok: boolean) {
   const section = [
     "## Browser",
     "",
-    `Measured by \`tests/e2e/perf.spec.ts\` against the production build (vite build, served by vite preview on 127.0.0.1) in headless ${chromium}, ${cpus().length} cores (load average ${load} when the last line was written: other builds and browser tests shared the machine). Run: \`npx vite build --outDir /tmp/ui-dist && PW_DIST=/tmp/ui-dist PW_PORT=4301 npx playwright test tests/e2e/perf.spec.ts\`. Each line is written by the run that measured it, before its threshold is asserted.`,
+    `Measured by \`tests/e2e/perf.spec.ts\` against the production build (vite build, served by vite preview on 127.0.0.1) in headless ${chromium}, ${cpus().length} cores (load average ${load} when the last line was written${Number(load) > cpus().length ? ": other builds and browser tests shared the machine" : ""}). Run: \`npx vite build --outDir /tmp/ui-dist && PW_DIST=/tmp/ui-dist PW_PORT=4301 npx playwright test tests/e2e/perf.spec.ts\`. Each line is written by the run that measured it, before its threshold is asserted.`,
     "",
     ...ORDER.map((k) =>
       all[k]
