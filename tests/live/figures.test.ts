@@ -150,3 +150,20 @@ describe("figures", () => {
     expect(arw.y[0] * Math.sqrt(arw.x[0])).toBeCloseTo(0.01, 12);
   });
 });
+
+describe("axis titles", () => {
+  test("the streamed charts leave their axis names to the page; the Allan chart keeps its own", () => {
+    const band = { loHz: 10, hiHz: 100 };
+    for (const f of [gyroFigure({ snapshot: null, band }), accelFigure({ snapshot: null })]) {
+      const l = f.layout as Record<string, { title?: unknown }>;
+      expect(l.xaxis.title).toBeUndefined();
+      expect(l.yaxis.title).toBeUndefined();
+    }
+    const a = allanFigure({ channels: null }).layout as Record<
+      string,
+      { title?: { text: string } }
+    >;
+    expect(a.xaxis.title?.text).toBe("τ (s)");
+    expect(a.yaxis.title?.text).toBe("Allan deviation (°/s)");
+  });
+});

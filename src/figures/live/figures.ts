@@ -124,9 +124,17 @@ function freqRange(f: ArrayLike<number>): [number, number] | null {
   return [Math.log10(f[1]), Math.log10(f[f.length - 1])];
 }
 
-const logAxis = (title: string, range: [number, number] | null) => ({
+/**
+ * The streaming charts' axes, named in HTML under each chart's heading: Plotly
+ * places an axis title clear of every tick label, measured on each full redraw,
+ * about a third of a live chart's first draw with data (48 against 35 ms).
+ */
+export const GYRO_AXES = { x: "frequency (Hz)", y: "ASD (°/s/√Hz)" } as const;
+export const ACCEL_AXES = { x: "frequency (Hz)", y: "PSD (g²/Hz)" } as const;
+
+const logAxis = (range: [number, number] | null, title?: string) => ({
   type: "log",
-  title: { text: title },
+  ...(title ? { title: { text: title } } : {}),
   exponentformat: "power",
   gridcolor: "#e5e5e5",
   ...(range ? { range, autorange: false } : { autorange: true }),
@@ -224,8 +232,8 @@ export function gyroFigure({
     data,
     layout: {
       ...baseLayout(streaming),
-      xaxis: logAxis("frequency (Hz)", f ? freqRange(f) : null),
-      yaxis: logAxis("ASD (°/s/√Hz)", stableRange(prevRange, decadeRange(ys, 5), streaming)),
+      xaxis: logAxis(f ? freqRange(f) : null),
+      yaxis: logAxis(stableRange(prevRange, decadeRange(ys, 5), streaming)),
       shapes,
     },
   };
@@ -267,9 +275,8 @@ export function accelFigure({
     data,
     layout: {
       ...baseLayout(streaming),
-      xaxis: logAxis("frequency (Hz)", f ? freqRange(f) : null),
+      xaxis: logAxis(f ? freqRange(f) : null),
       yaxis: logAxis(
-        "PSD (g²/Hz)",
         stableRange(
           prevRange,
           decadeRange(
@@ -329,8 +336,9 @@ export function allanFigure({ channels }: { channels: AllanChannel[] | null }): 
     data,
     layout: {
       ...baseLayout(),
-      xaxis: logAxis("τ (s)", null),
-      yaxis: logAxis("Allan deviation (°/s)", null),
+      // drawn once per request, not streamed: its titles stay on the chart
+      xaxis: logAxis(null, "τ (s)"),
+      yaxis: logAxis(null, "Allan deviation (°/s)"),
     },
   };
 }

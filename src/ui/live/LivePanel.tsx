@@ -6,7 +6,13 @@
 import { useCallback, useEffect, useMemo, useRef, useState, useSyncExternalStore } from "react";
 import { breakpointsFromPsd } from "../../dsp/breakpoints";
 import { noiseDensityInBand } from "../../dsp/rate";
-import { accelFigure, allanFigure, gyroFigure } from "../../figures/live/figures";
+import {
+  ACCEL_AXES,
+  GYRO_AXES,
+  accelFigure,
+  allanFigure,
+  gyroFigure,
+} from "../../figures/live/figures";
 import { LiveClient } from "../../live/client";
 import {
   checkSettings,
@@ -380,12 +386,18 @@ export default function LivePanel({ scenario, budget, onScenarioChange }: ViewPr
             figure={gyroFig}
             label="Gyro ASD per axis with the model's prediction"
             testId="live-gyro-plot"
+            axes={GYRO_AXES}
           />
         </div>
         <div>
           <h3>Vibration: accelerometer PSD per axis</h3>
           {!noAccel ? (
-            <Plot figure={accelFig} label="Accelerometer PSD per axis" testId="live-accel-plot" />
+            <Plot
+              figure={accelFig}
+              label="Accelerometer PSD per axis"
+              testId="live-accel-plot"
+              axes={ACCEL_AXES}
+            />
           ) : (
             <p className="live-note">This capture has no accelerometer channel.</p>
           )}

@@ -12,12 +12,19 @@ export interface PlotProps {
   label: string;
   testId?: string;
   onDrawn?: () => void;
+  /** The axes, named under the chart when the figure leaves its titles off. */
+  axes?: { x: string; y: string };
 }
 
-export function Plot({ figure, label, testId, onDrawn }: PlotProps) {
+export function Plot({ figure, label, testId, onDrawn, axes }: PlotProps) {
   const legend = legendOf(figure);
   return (
     <figure className="live-plot" aria-label={label} style={{ margin: 0 }}>
+      {axes ? (
+        <figcaption className="live-axis-names">
+          {axes.y} against {axes.x}, log-log
+        </figcaption>
+      ) : null}
       <BasePlot
         figure={figure}
         name={testId ?? "gyronoise-live"}
