@@ -13,7 +13,8 @@ const COLORS = { inherent: "#4c72b0", vibration: "#dd8452", misalignment: "#55a8
 export function contributionsFigure(_s: Scenario, b: Budget): Figure | null {
   if (!b.terms.length || b.totalRmsDps === null || b.totalPeakConventionDps === null) return null;
   const totals = [b.totalRmsDps, b.totalPeakConventionDps];
-  const cats = ["rms convention", "article's peak convention"];
+  // short labels: the chart must fit a phone's width (the results above say what each is)
+  const cats = ["rms", "article's peak"];
   const vp = b.totalPeakConventionDps ** 2;
   const data: Trace[] = b.terms.map((t) => {
     const sharePeak = vp > 0 ? t.peakConventionDps ** 2 / vp : 0;
@@ -64,9 +65,9 @@ export function contributionsFigure(_s: Scenario, b: Budget): Figure | null {
       barmode: "stack",
       height: 190,
       showlegend: false,
-      margin: { l: 170, r: 60, t: 16, b: 44 },
+      margin: { l: 104, r: 60, t: 16, b: 44 },
       xaxis: {
-        title: { text: "°/s (segment = share of variance × total)" },
+        title: { text: "°/s" },
         rangemode: "tozero",
         range: [0, niceCeil(Math.max(...totals) * 1.08)],
       },

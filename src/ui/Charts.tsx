@@ -45,7 +45,7 @@ export function Charts({
       {contributions && (
         <Chart
           figure={contributions}
-          title="Contributions (stacked by share of variance; the total marked)"
+          title="Contributions (°/s): each segment is its term's share of the variance × the total (marked)"
           name="gyronoise-contributions"
           testId="chart-contributions"
         />
