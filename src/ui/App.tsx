@@ -58,7 +58,9 @@ export function App() {
   const [message, setMessage] = useState<string | null>(init.message);
   const [interactive, setInteractive] = useState(false);
   const { evaluation, wallMs, pending, error } = useBudget(scenario, interactive);
-  const written = useRef<string>("");
+  // the hash the app last read or wrote: anything else in the address bar is a link the
+  // hashchange handler has yet to read
+  const written = useRef<string>(location.hash);
   // the forms follow the numbers by one frame: the total is what the page is opened for
   const [formsShown, setFormsShown] = useState(false);
   useEffect(() => {
@@ -123,9 +125,11 @@ export function App() {
   const writeHash = useCallback(() => {
     const s = state();
     const h = hashFromState(s);
+    workSaved(store, s);
+    // a link pasted since the last read or write: its hashchange decides, not this write
+    if (location.hash !== written.current && location.hash !== h) return h;
     written.current = h;
     if (location.hash !== h) history.replaceState(null, "", h);
-    workSaved(store, s);
     return h;
   }, [state, store]);
 
@@ -144,6 +148,7 @@ export function App() {
     const onHash = () => {
       if (location.hash === written.current) return;
       const r = stateFromHash(location.hash);
+      if (r.ok || r.empty) written.current = location.hash;
       if (r.ok) {
         replace(r.state.scenario);
         setView(r.state.view);
