@@ -136,6 +136,9 @@ const logAxis = (range: [number, number] | null, title?: string) => ({
   type: "log",
   ...(title ? { title: { text: title } } : {}),
   exponentformat: "power",
+  // a label per decade only: each label is made and measured on every full redraw
+  // (the first draw with data: 41 -> 35 ms of CPU, median of 3)
+  dtick: 1,
   gridcolor: "#e5e5e5",
   ...(range ? { range, autorange: false } : { autorange: true }),
 });
