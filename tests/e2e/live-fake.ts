@@ -17,6 +17,11 @@ declare global {
       pushBase64(b64: string, chunk: number): number;
       unplug(): void;
       /** Fetches url and feeds it at bytesPerS in real time; resolves when all is queued. */
+      /**
+       * Fetches a capture into the page ahead of stream(): reading tens of MB is the
+       * fake port's cost, not the app's, and stays out of a timed window.
+       */
+      preload(url: string): Promise<void>;
       stream(
         url: string,
         bytesPerS: number,
@@ -59,6 +64,8 @@ function fakeSerialScript() {
     }
   }
   const port = new FakePort();
+  // captures fetched ahead of stream() (preload)
+  const loaded = new Map<string, Uint8Array>();
   const serial = new EventTarget() as EventTarget & Record<string, unknown>;
   serial.requestPort = async () => port;
   serial.getPorts = async () => [port];
@@ -91,8 +98,11 @@ function fakeSerialScript() {
       port.readable = null;
       port.dispatchEvent(new Event("disconnect"));
     },
+    async preload(url: string) {
+      loaded.set(url, new Uint8Array(await (await fetch(url)).arrayBuffer()));
+    },
     async stream(url: string, bytesPerS: number, tickMs: number, limit?: number) {
-      const got = new Uint8Array(await (await fetch(url)).arrayBuffer());
+      const got = loaded.get(url) ?? new Uint8Array(await (await fetch(url)).arrayBuffer());
       const all = limit === undefined ? got : got.subarray(0, limit);
       const t0 = performance.now();
       let sent = 0;

@@ -111,6 +111,8 @@ test("32 kHz x 6 channels for 60 s in real time: no drop, no long task, spectra 
   // clock starts once the empty charts are drawn
   for (const id of ["live-gyro-plot", "live-accel-plot"])
     await expect(page.getByTestId(id)).toHaveAttribute("data-drawn", /\d/, { timeout: 20_000 });
+  // the fake port's own reading of the 25 MB capture, before the clock too
+  await page.evaluate((u) => window.__fakeSerial.preload(u), url);
   await page.waitForTimeout(300);
 
   await browser.startTracing(page, {
