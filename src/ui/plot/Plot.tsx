@@ -87,6 +87,7 @@ export function Plot({
               if (!live) return;
               drawn.current = figure;
               setReady(true);
+              setFailed(null);
               if (kind === "none") return;
               if (kind === "react")
                 node.dataset.fullDraws = String(Number(node.dataset.fullDraws ?? 0) + 1);
