@@ -1,6 +1,6 @@
 import { allanDeviation } from "../dsp/allan";
 import { captureFromBytes, captureRate, linkWarning, stdoutWritten } from "./capture";
-import { flagNumber, flagString, parseArgs, readInput } from "./args";
+import { flagNumber, flagString, parseArgs, positive, readInput } from "./args";
 import type { Command } from "./commands";
 
 const g = (x: number) => x.toExponential(4);
@@ -12,7 +12,7 @@ export const allanCommand: Command = {
   async run(argv) {
     const args = parseArgs(argv);
     const format = flagString(args, "format", "table", ["table", "json"]);
-    const fsFlag = flagNumber(args, "fs", NaN, (n) => (n > 0 ? null : `must be > 0, not ${n}`));
+    const fsFlag = flagNumber(args, "fs", NaN, positive);
     const name = args.positional[0] === "-" ? "standard input" : (args.positional[0] ?? "");
     const cap = captureFromBytes(readInput(args.positional[0]), name);
     const fs = captureRate(cap, name, fsFlag);

@@ -35,6 +35,9 @@ export function flagString(
   return v;
 }
 
+/** A flagNumber check: the value must be > 0. */
+export const positive = (n: number): string | null => (n > 0 ? null : `must be > 0, not ${n}`);
+
 export function flagNumber(
   args: Args,
   name: string,

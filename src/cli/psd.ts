@@ -1,6 +1,6 @@
 import { welch } from "../dsp/welch";
 import { captureFromBytes, captureRate, linkWarning, stdoutWritten } from "./capture";
-import { flagNumber, flagString, parseArgs, readInput } from "./args";
+import { flagNumber, flagString, parseArgs, positive, readInput } from "./args";
 import type { Command } from "./commands";
 
 const g = (x: number) => (x === 0 ? "0" : x.toExponential(4));
@@ -16,7 +16,7 @@ export const psdCommand: Command = {
         ? null
         : `must be an integer in 2..4194304, not ${n}`,
     );
-    const fsFlag = flagNumber(args, "fs", NaN, (n) => (n > 0 ? null : `must be > 0, not ${n}`));
+    const fsFlag = flagNumber(args, "fs", NaN, positive);
     const name = args.positional[0] === "-" ? "standard input" : (args.positional[0] ?? "");
     const cap = captureFromBytes(readInput(args.positional[0]), name);
     const fs = captureRate(cap, name, fsFlag);

@@ -2,7 +2,7 @@ import { encodeFrames, encodeText } from "../io/bridge/index";
 import { formatIssues, parseScenario } from "../model/scenario";
 import { simulateCapture } from "../dsp/simulate";
 import { stdoutWritten } from "./capture";
-import { flagNumber, flagString, parseArgs, readJson } from "./args";
+import { flagNumber, flagString, parseArgs, positive, readJson } from "./args";
 import type { Command } from "./commands";
 
 export const simulateCommand: Command = {
@@ -12,7 +12,6 @@ export const simulateCommand: Command = {
   async run(argv) {
     const args = parseArgs(argv);
     const format = flagString(args, "format", "csv", ["csv", "binary"]);
-    const positive = (n: number) => (n > 0 ? null : `must be > 0, not ${n}`);
     if (!args.flags.has("seconds"))
       throw new Error("--seconds: needed (the capture's length in s)");
     if (!args.flags.has("fs")) throw new Error("--fs: needed (the sample rate in Hz)");
