@@ -38,6 +38,12 @@ const Rotation = memo(RotationForm);
 const LivePanel = lazy(() => import("./live/LivePanel"));
 const ComparePanel = lazy(() => import("./compare/ComparePanel"));
 
+const VIEW_TABS: [ViewId, string][] = [
+  ["budget", "Budget"],
+  ["live", "Live bench"],
+  ["compare", "Compare IMUs"],
+];
+
 /** Hash writes are coalesced: browsers throttle replaceState floods. */
 const HASH_DELAY_MS = 120;
 
@@ -213,30 +219,17 @@ export function App() {
           gyronoise <span className="tagline">MEMS gyro noise budget</span>
         </h1>
         <nav aria-label="Views" className="views">
-          <button
-            type="button"
-            data-testid="view-budget"
-            aria-pressed={view === "budget"}
-            onClick={() => setView("budget")}
-          >
-            Budget
-          </button>
-          <button
-            type="button"
-            data-testid="view-live"
-            aria-pressed={view === "live"}
-            onClick={() => setView("live")}
-          >
-            Live bench
-          </button>
-          <button
-            type="button"
-            data-testid="view-compare"
-            aria-pressed={view === "compare"}
-            onClick={() => setView("compare")}
-          >
-            Compare IMUs
-          </button>
+          {VIEW_TABS.map(([id, label]) => (
+            <button
+              key={id}
+              type="button"
+              data-testid={`view-${id}`}
+              aria-pressed={view === id}
+              onClick={() => setView(id)}
+            >
+              {label}
+            </button>
+          ))}
         </nav>
         <ShareBar
           scenario={scenario}
