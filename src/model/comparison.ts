@@ -6,7 +6,7 @@
 import { z } from "zod";
 import type { Budget, TermId } from "./budget";
 import { pathToString, scenarioSchema, stageSchema, type ScenarioIssue } from "./scenario";
-import { sweepDelaySchema, sweepFamilySchema, sweepPointsSchema } from "./sweep";
+import { conventionSchema, sweepDelaySchema, sweepFamilySchema, sweepPointsSchema } from "./sweep";
 import { threeAxisSchema } from "./axes";
 import { positive } from "./fields";
 
@@ -64,7 +64,7 @@ export type CompareEntry = z.output<typeof entrySchema>;
 export const targetSchema = z
   .object({
     dps: positive(),
-    convention: z.enum(["rms", "peak"], { error: "must be rms or peak" }).default("rms"),
+    convention: conventionSchema,
   })
   .strict();
 export type NoiseTarget = z.output<typeof targetSchema>;

@@ -46,6 +46,10 @@ export const sweepFamilySchema = z.discriminatedUnion(
 export type SweepFamily = z.output<typeof sweepFamilySchema>;
 
 /** How many cutoffs a sweep evaluates (the CLI's and the trade view's). */
+/** Which total a target is held to: the rms convention or the article's peak one. */
+export const conventionSchema = z
+  .enum(["rms", "peak"], { error: "must be rms or peak" })
+  .default("rms");
 export const sweepPointsSchema = int(3, 200).default(41);
 /** Which delay a sweep reports beside the noise. */
 export const sweepDelaySchema = z
@@ -63,7 +67,7 @@ export const sweepSpecSchema = z
     controlHz: positive(),
     delay: sweepDelaySchema,
     targetDps: positive().optional(),
-    convention: z.enum(["rms", "peak"], { error: "must be rms or peak" }).default("rms"),
+    convention: conventionSchema,
   })
   .superRefine((s, ctx) => {
     if (!(s.toHz > s.fromHz))

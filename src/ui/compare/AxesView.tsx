@@ -17,7 +17,7 @@ import { TERM_LABEL, fmtDps } from "../../figures/compare/common";
 import { NumField, SelectField } from "./fields";
 import { Plot } from "./Plot";
 import type { EntryResult } from "./resolve";
-import { subjectOf } from "./TradeView";
+import { subjectOf, subjectOptions } from "./TradeView";
 
 /** Which choice of the per-axis select a vibration entry is. */
 function vibKey(v: ThreeAxisScene["vibration"][Axis]): string {
@@ -82,10 +82,7 @@ export function AxesView(props: {
           label="IMU"
           value={c.axesEntry ?? ""}
           testId="axes-entry"
-          options={[
-            { value: "", label: "the current scenario" },
-            ...props.results.filter((r) => r.scenario).map((r) => ({ value: r.id, label: r.name })),
-          ]}
+          options={subjectOptions(props.results)}
           onChange={(v) => props.onChange({ ...c, axesEntry: v || undefined })}
         />{" "}
         <button type="button" onClick={() => setScene(sceneFromScenario(subject.scenario))}>

@@ -147,7 +147,7 @@ export function CompareTable({
               <th scope="col">Filter setting</th>
               <th scope="col">Inherent from</th>
               <th scope="col">
-                <span className="gn-sr">Actions</span>
+                <span className="sr-only">Actions</span>
               </th>
             </tr>
           </thead>
@@ -196,7 +196,7 @@ export function CompareTable({
                     {r.item.budget.fc3dbHz !== null ? `${fmtDps(r.item.budget.fc3dbHz)} Hz` : "—"}
                   </td>
                   <td>
-                    <label className="gn-sr" htmlFor={`filter-${r.item.id}`}>
+                    <label className="sr-only" htmlFor={`filter-${r.item.id}`}>
                       Filter setting of {r.item.name}
                     </label>
                     <select
@@ -220,7 +220,7 @@ export function CompareTable({
                   <td>
                     {both ? (
                       <>
-                        <label className="gn-sr" htmlFor={`noise-${r.item.id}`}>
+                        <label className="sr-only" htmlFor={`noise-${r.item.id}`}>
                           Inherent noise of {r.item.name} from
                         </label>
                         <select

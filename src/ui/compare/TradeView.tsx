@@ -39,6 +39,12 @@ export function subjectOf(id: string | undefined, results: EntryResult[], scenar
     : { name: scenario.gyro.name ?? "the current scenario", scenario, preset: null, leftOut: [] };
 }
 
+/** The choices subjectOf resolves: the current scenario, then every IMU that has one. */
+export const subjectOptions = (results: EntryResult[]) => [
+  { value: "", label: "the current scenario" },
+  ...results.filter((r) => r.scenario).map((r) => ({ value: r.id, label: r.name })),
+];
+
 export function useTrade(c: Comparison, results: EntryResult[], scenario: Scenario) {
   const t: TradeSettings = c.trade ?? tradeSettingsSchema.parse({});
   const subject = subjectOf(t.entry, results, scenario);
@@ -87,10 +93,7 @@ export function TradeView(props: {
           label="IMU"
           value={t.entry ?? ""}
           testId="trade-entry"
-          options={[
-            { value: "", label: "the current scenario" },
-            ...props.results.filter((r) => r.scenario).map((r) => ({ value: r.id, label: r.name })),
-          ]}
+          options={subjectOptions(props.results)}
           onChange={(v) => set({ entry: v || undefined })}
         />
         <SelectField

@@ -88,6 +88,14 @@ export function resolveEntry(entry: CompareEntry, base: Scenario): ResolvedEntry
     out.error = `preset "${entry.preset}" is not in this catalog`;
     return out;
   }
+  /** A figure and its source for the report; one without a source says `otherwise`. */
+  const add = (
+    field: string,
+    f: { value: number; unit: string; source?: string } | undefined,
+    otherwise = "",
+  ) => {
+    if (f) out.sources.push({ field, value: fig(f), source: f.source || otherwise });
+  };
   let s: Scenario;
   if (preset) {
     const presetFilterId = entry.filter.from === "preset" ? entry.filter.id : undefined;
@@ -103,9 +111,6 @@ export function resolveEntry(entry: CompareEntry, base: Scenario): ResolvedEntry
       out.filterLabel = pf ? pf.label : "no documented filter (none modelled)";
       if (pf) out.sources.push({ field: "filter", value: pf.label, source: pf.source });
     }
-    const add = (field: string, f: { value: number; unit: string; source: string } | undefined) => {
-      if (f) out.sources.push({ field, value: fig(f), source: f.source });
-    };
     add("rate noise density", preset.rnd);
     add("output noise", preset.outputNoise);
     add("linear-g", preset.linearG);
@@ -127,30 +132,10 @@ export function resolveEntry(entry: CompareEntry, base: Scenario): ResolvedEntry
     else delete s.misalignment;
     const g = s.gyro;
     const user = "custom IMU (entered by the user)";
-    if (g.rnd)
-      out.sources.push({
-        field: "rate noise density",
-        value: fig(g.rnd),
-        source: g.rnd.source || user,
-      });
-    if (g.outputNoise)
-      out.sources.push({
-        field: "output noise",
-        value: fig(g.outputNoise),
-        source: g.outputNoise.source || user,
-      });
-    if (g.linearG)
-      out.sources.push({
-        field: "linear-g",
-        value: fig(g.linearG),
-        source: g.linearG.source || user,
-      });
-    if (s.misalignment)
-      out.sources.push({
-        field: `misalignment (${s.misalignment.kind ?? ""})`,
-        value: fig(s.misalignment),
-        source: s.misalignment.source || user,
-      });
+    add("rate noise density", g.rnd, user);
+    add("output noise", g.outputNoise, user);
+    add("linear-g", g.linearG, user);
+    add(`misalignment (${s.misalignment?.kind ?? ""})`, s.misalignment, user);
   }
   if (entry.filter.from === "scenario") {
     s = { ...s, filter: base.filter.map((x) => structuredClone(x)) };
